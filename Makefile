@@ -1,0 +1,80 @@
+# crashsim - build, test, run. `make` builds the host tools; `make test` runs
+# everything (unit tests, CLI tests, the emulated firmware); `make run` replays
+# the shipped NHTSA recording through the firmware core.
+#
+# The firmware core (firmware/*.c) is built twice from the same sources:
+#   build/64  double  (-DCS_REAL_DOUBLE)  host analysis: build/crashsim
+#   build/32  float   (as on the logger)  build/crashsim-f32, bit-identical to
+#                                         the Cortex-M4F image (see linker/target.mk)
+# Source files are found by wildcard: a new module needs no Makefile edit.
+# Per-area rules live in */*.mk (target image, proof, benchmarks).
+
+CC      ?= cc
+BUILD   := build
+HOST_RATE := 50000
+WARN    := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
+CFLAGS  ?= -O2 -g
+BASEFLAGS := -std=c11 $(WARN) -ffp-contract=off -fno-math-errno -MMD -MP \
+             -Ifirmware -Ihal -Ihal/host -Ihost_sim -DCS_MAX_RATE_HZ=$(HOST_RATE)
+FWFLAGS := -ffreestanding
+LDLIBS  := -lm
+
+FW_SRC   := $(wildcard firmware/*.c)
+HOST_SRC := $(filter-out host_sim/crashsim.c,$(wildcard host_sim/*.c)) $(wildcard hal/host/*.c) $(wildcard hal/*.c)
+TEST_SRC := $(wildcard tests/test_*.c)
+
+obj = $(patsubst %.c,$(BUILD)/$(1)/%.o,$(2))
+
+LIB64 := $(BUILD)/libcs64.a
+LIB32 := $(BUILD)/libcs32.a
+TESTS := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
+
+.PHONY: all test run bench clean
+all: $(BUILD)/crashsim $(BUILD)/crashsim-f32 $(TESTS)
+
+$(BUILD)/64/firmware/%.o: firmware/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(BASEFLAGS) $(FWFLAGS) -DCS_REAL_DOUBLE -c $< -o $@
+$(BUILD)/32/firmware/%.o: firmware/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(BASEFLAGS) $(FWFLAGS) -c $< -o $@
+$(BUILD)/64/%.o: %.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(BASEFLAGS) -DCS_REAL_DOUBLE -c $< -o $@
+$(BUILD)/32/%.o: %.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(BASEFLAGS) -c $< -o $@
+
+$(LIB64): $(call obj,64,$(FW_SRC) $(HOST_SRC))
+	@rm -f $@; $(AR) rcs $@ $^
+$(LIB32): $(call obj,32,$(FW_SRC) $(HOST_SRC))
+	@rm -f $@; $(AR) rcs $@ $^
+
+$(BUILD)/crashsim: $(BUILD)/64/host_sim/crashsim.o $(LIB64)
+	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
+$(BUILD)/crashsim-f32: $(BUILD)/32/host_sim/crashsim.o $(LIB32)
+	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
+
+# tests/test_NAME.c links the double core; tests/test_NAME_f32.c the float one.
+$(BUILD)/tests/%_f32: $(BUILD)/32/tests/%_f32.o $(LIB32)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
+$(BUILD)/tests/%: $(BUILD)/64/tests/%.o $(LIB64)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
+
+test: all
+	@sh tests/run.sh
+
+RECORDING := tests/data/nhtsa-10146/v10146.EV5
+run: $(BUILD)/crashsim-f32
+	$(BUILD)/crashsim-f32 replay $(RECORDING)
+
+bench: all
+	@for b in tests/bench/*.sh; do [ -e "$$b" ] && sh "$$b" || exit 1; done
+
+clean:
+	rm -rf $(BUILD)
+
+-include $(wildcard $(BUILD)/*/*/*.d $(BUILD)/*/*/*/*.d)
+include $(wildcard firmware/*.mk hal/*.mk host_sim/*.mk tests/*.mk linker/*.mk)

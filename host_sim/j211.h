@@ -1,0 +1,20 @@
+/* j211.h - standard (offline, phaseless) SAE J211-1 / ISO 6487 filtering.
+ *
+ * The two-pole section of firmware/cfc.h run forward, then backward over the
+ * result (zero phase, |H|^2 magnitude), with end padding: ISO 6487 point
+ * reflection x[-k] = 2 x[0] - x[k] (and likewise at the far end) over at least
+ * 10 ms, the pad discarded afterwards. Every input sample has one output.
+ */
+#ifndef J211_H
+#define J211_H
+
+#include <stddef.h>
+
+enum { J211_SAE = 0, J211_ISO6487 = 1 };
+
+/* Filter x[0..n) sampled at fs_hz with class cfc (60, 180, 600, 1000) into
+ * y (may equal x). Returns 0, or -1 when fs_hz < 10 * cfc or cfc is not a
+ * class; then y is untouched. */
+int j211_filter(double *y, const double *x, size_t n, double fs_hz, int cfc, int variant);
+
+#endif

@@ -15,7 +15,7 @@ HOST_RATE := 50000
 WARN    := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
 CFLAGS  ?= -O2 -g
 BASEFLAGS := -std=c11 $(WARN) -ffp-contract=off -fno-math-errno -MMD -MP \
-             -Ifirmware -Ihal -Ihal/host -Ihost_sim -DCS_MAX_RATE_HZ=$(HOST_RATE)
+             -Ifirmware -Ihal -Ihal/host -Ihost_sim -D_DEFAULT_SOURCE -DCS_MAX_RATE_HZ=$(HOST_RATE)
 FWFLAGS := -ffreestanding
 LDLIBS  := -lm
 

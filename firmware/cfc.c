@@ -1,0 +1,82 @@
+/* cfc.c - SAE J211-1 / ISO 6487 CFC filter section and its causal cascade. */
+#include "cfc.h"
+#include "cs_math.h"
+
+int cfc_design(cfc_coef_t *c, int cfc, double fs_hz, int variant)
+{
+    if (cfc != 60 && cfc != 180 && cfc != 600 && cfc != 1000)
+        return -1;
+    if (!(fs_hz >= 10.0 * cfc) || !(fs_hz < 1e9))
+        return -1;
+    /* SAE J211-1: wd = 2 pi CFC 2.0775; ISO 6487: 2 pi (CFC/0.6) 1.25. */
+    double wd;
+    if (variant == CFC_SAE)
+        wd = 2.0 * CS_PI * cfc * 2.0775;
+    else if (variant == CFC_ISO6487)
+        wd = 2.0 * CS_PI * (cfc / 0.6) * 1.25;
+    else
+        return -1;
+    double wa = cs_tan(wd / (2.0 * fs_hz));
+    double wa2 = wa * wa;
+    double d = 1.0 + CS_SQRT2 * wa + wa2;
+    double a0 = wa2 / d;
+    c->a0 = (cs_real)a0;
+    c->a1 = (cs_real)(2.0 * a0);
+    c->a2 = (cs_real)a0;
+    c->b1 = (cs_real)(-2.0 * (wa2 - 1.0) / d);
+    c->b2 = (cs_real)((-1.0 + CS_SQRT2 * wa - wa2) / d);
+    return 0;
+}
+
+/* The numerator uses a1 = 2 a0 = 2 a2, true of every J211 section: a0 (x +
+ * 2 x1 + x2) is the same filter with two fewer multiplications and no
+ * cancellation between the three products. */
+static inline cs_real section(cfc_biquad_t *s, const cfc_coef_t *c, cs_real x)
+{
+    cs_real y = c->a0 * ((x + s->x2) + (s->x1 + s->x1)) + c->b1 * s->y1 + c->b2 * s->y2;
+    s->x2 = s->x1;
+    s->x1 = x;
+    s->y2 = s->y1;
+    s->y1 = y;
+    return y;
+}
+
+cs_real cfc_biquad_step(cfc_biquad_t *s, const cfc_coef_t *c, cs_real x)
+{
+    return section(s, c, x);
+}
+
+void cfc_init(cfc_t *f, const cfc_coef_t *c, cs_real x0)
+{
+    /* Steady state of the stored (rounded) coefficients, so that a constant
+     * input x0 continues without any transient. */
+    cs_real g = (c->a0 + c->a1 + c->a2) / ((cs_real)1 - c->b1 - c->b2);
+    cs_real in = x0;
+    f->c = *c;
+    for (int i = 0; i < 2; i++) {
+        cs_real out = in * g;
+        f->s[i].x1 = f->s[i].x2 = in;
+        f->s[i].y1 = f->s[i].y2 = out;
+        in = out;
+    }
+}
+
+cs_real cfc_step(cfc_t *f, cs_real x)
+{
+    /* A non-finite sample would poison the recursion for ever: repeat the
+     * previous input instead (the caller flags the sample). */
+    if (!cs_finite(x))
+        x = f->s[0].x1;
+    return section(&f->s[1], &f->c, section(&f->s[0], &f->c, x));
+}
+
+double cfc_delay_s(const cfc_coef_t *c, double fs_hz)
+{
+    /* Group delay at w = 0 of N(z)/D(z): sum(k n_k)/sum(n_k) - sum(k d_k)/sum(d_k),
+     * with N = a0 + a1 z^-1 + a2 z^-2 and D = 1 - b1 z^-1 - b2 z^-2; the
+     * cascade doubles it. */
+    double a0 = c->a0, a1 = c->a1, a2 = c->a2, b1 = c->b1, b2 = c->b2;
+    double tn = (a1 + 2.0 * a2) / (a0 + a1 + a2);
+    double td = (-b1 - 2.0 * b2) / (1.0 - b1 - b2);
+    return 2.0 * (tn - td) / fs_hz;
+}

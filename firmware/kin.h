@@ -1,0 +1,122 @@
+/* kin.h - impact kinematics: onset, velocity change, displacement, crush.
+ *
+ * Input: one acceleration per tick along the impact axis, in g, SAE J211
+ * signs (a frontal impact decelerates: a < 0), normally the CFC-180 filtered
+ * x axis (J211 recommends CFC 180 for integration).
+ *
+ * Onset (t = 0 at first contact, found back without a buffer). For each
+ * pulse direction p (-1: the usual frontal pulse, +1: the axis reversed) a
+ * sample is "quiet" while p*a < onset_g: the vehicle is still in free travel.
+ * The module keeps, for both directions, the index of the last quiet sample
+ * and the velocity and displacement integrals since it; the integrals restart
+ * at every quiet sample. The trigger fires when p*a > trigger_g for
+ * trigger_n consecutive samples; the onset is then that direction's last
+ * quiet sample (the vehicle was at rest relative to its travel there; contact
+ * lies between it and the next sample), and the integrals already hold
+ * everything since it. Every tick, trigger included, is O(1): nothing loops
+ * over past samples. Pre-trigger float work is bounded: the integrals restart
+ * at each quiet sample, and a non-quiet run longer than max_pre_n samples
+ * (an offset or vibration above onset_g) restarts them too, so they never
+ * integrate a long record.
+ *
+ * Levels (kin_config_default, all configurable): onset_g 0.3 g sits above
+ * the noise of a CFC-180 channel at rest (~0.05 g rms) and below the first
+ * millisecond of any barrier pulse (a 20 g pulse rises through 0.3 g in well
+ * under a millisecond); trigger_g 3 g is out of reach of driving and braking
+ * (< 1.5 g) yet reached within milliseconds of contact; trigger_n = 0.5 ms
+ * rejects single-sample spikes. The trigger level only decides *whether* an
+ * impact happened; *when* it began comes from onset_g.
+ *
+ * Integration (trapezoid, from the onset sample, in the float of the target):
+ *   dv[n] = dv[n-1] + g*dt*(a[n-1] + a[n])/2         m/s, J211 sign
+ *   dx[n] = dx[n-1] + dt*(dv[n-1] + dv[n])/2         m,   displacement change
+ *   crush = v0*t - p*dx     closing = v0 - p*dv      (v0 > 0, impact speed)
+ * Maximum dynamic crush: the largest crush, and its time where the closing
+ * velocity crosses zero (interpolated within the sample). Separation: the
+ * first of sep_n consecutive quiet samples after maximum crush; the rebound
+ * velocity is the closing velocity there (km/h, negative = moving away),
+ * or at the latest sample before separation. Crush and rebound need v0; with
+ * v0 unknown (0) they are reported unknown. A non-finite sample repeats the
+ * previous one (counted in faults).
+ */
+#ifndef KIN_H
+#define KIN_H
+
+#include <stdint.h>
+#include "cs_real.h"
+
+typedef struct {
+    cs_real onset_g;     /* quiet while p*a < onset_g */
+    cs_real trigger_g;   /* trigger when p*a > trigger_g ... */
+    uint32_t trigger_n;  /* ... for this many consecutive samples (>= 1) */
+    uint32_t sep_n;      /* quiet samples after max crush = separation (>= 1) */
+    uint32_t max_pre_n;  /* longest pre-trigger non-quiet run integrated */
+    cs_real v0_ms;       /* impact speed, m/s (> 0); 0 = unknown */
+} kin_config_t;
+
+/* Per pulse direction, before the trigger. */
+typedef struct {
+    uint32_t quiet;      /* index of the last quiet sample */
+    uint32_t run;        /* non-quiet samples since it */
+    uint32_t above;      /* consecutive samples beyond the trigger level */
+    cs_real sv, sx;      /* unscaled integral sums since quiet */
+} kin_track_t;
+
+enum { KIN_ARMED = 0, KIN_EVENT = 1 };
+
+typedef struct {
+    int triggered;          /* 1 once the trigger fired */
+    int pol;                /* pulse direction p: -1 (frontal, a < 0) or +1 */
+    uint32_t onset_index;   /* sample at t = 0 (0-based since kin_init) */
+    uint32_t trigger_index; /* sample at which the trigger fired */
+    cs_real trigger_s;      /* trigger time after onset */
+    cs_real t_s;            /* time of the latest sample after onset */
+    cs_real dv_ms;          /* velocity change since onset, J211 sign */
+    cs_real delta_v_kmh;    /* |dv| at separation (or now), km/h */
+    cs_real dx_m;           /* displacement change since onset, J211 sign */
+    cs_real peak_g;         /* largest p*a seen, signed (frontal: most negative) */
+    cs_real t_peak_s;
+    int crush_known;        /* 0 when v0 is unknown: crush, rebound invalid */
+    cs_real crush_m;        /* crush now */
+    cs_real max_crush_m;    /* maximum dynamic crush so far */
+    cs_real t_max_crush_s;  /* its time (closing velocity = 0) */
+    int crush_done;         /* 1 once the closing velocity crossed zero */
+    int separated;          /* 1 once separation was seen */
+    cs_real t_sep_s;        /* time of separation */
+    cs_real rebound_kmh;    /* closing velocity at separation (or now), km/h */
+} kin_result_t;
+
+typedef struct {
+    kin_config_t cfg;
+    cs_real kv, kx, dt;     /* sum -> m/s, sum -> m, sample step */
+    uint32_t n;             /* samples seen (index of the next sample) */
+    cs_real a_prev;
+    int state;              /* KIN_ARMED / KIN_EVENT */
+    kin_track_t tr[2];      /* [0]: p = -1, [1]: p = +1 */
+    cs_real sv, sx;         /* in event: unscaled sums since onset */
+    cs_real close_prev;     /* closing velocity at the previous sample */
+    uint32_t quiet_run;     /* in event: consecutive quiet samples */
+    cs_real rebound_run;    /* closing velocity at the start of that run */
+    cs_real t_run;
+    uint32_t faults;        /* non-finite samples */
+    kin_result_t r;
+} kin_t;
+
+/* Defaults above for sampling rate fs_hz and impact speed v0_ms (0 = unknown). */
+void kin_config_default(kin_config_t *c, double fs_hz, cs_real v0_ms);
+
+/* Arm at sample 0. Returns 0, or -1 for a bad config (levels not
+ * 0 <= onset_g < trigger_g, counts 0, v0 < 0, fs_hz <= 0). */
+int kin_init(kin_t *k, const kin_config_t *c, double fs_hz);
+
+/* One sample. Returns KIN_ARMED or KIN_EVENT (the tick that triggers
+ * already returns KIN_EVENT; kin_t.r.triggered tells the first). */
+int kin_step(kin_t *k, cs_real a_g);
+
+/* The results so far (valid once r.triggered). */
+const kin_result_t *kin_result(const kin_t *k);
+
+/* Back to armed, keeping the sample count (the next event starts afresh). */
+void kin_rearm(kin_t *k);
+
+#endif

@@ -22,7 +22,10 @@
  * Work per sample is O(1) (one slot in, one slot out per axis; no loop over
  * the window anywhere except asi_init's clearing). Memory: CS_AXES x
  * ASI_CAP int32 slots, ASI_CAP = CS_MAX_RATE_HZ / 20 (6 KB at 10 kHz).
- * The maximum is tracked on ASI^2 (no square root per sample).
+ * The maximum is tracked on ASI^2 (no square root per sample); each axis's
+ * ratio is one division of the exact sum by the exact n * 2^16 * limit, so
+ * it is the correctly rounded mean of the quantised window whenever the sum
+ * is representable (|sum| < 2^24 in float), e.g. exactly 20/12 for 20 g.
  */
 #ifndef ASI_H
 #define ASI_H
@@ -41,7 +44,7 @@
 typedef struct {
     int32_t q[CS_AXES][ASI_CAP];  /* the window, quantised counts */
     int64_t sum[CS_AXES];         /* exact sum of the window's counts */
-    cs_real scale[CS_AXES];       /* count sum -> mean / limit */
+    cs_real den[CS_AXES];         /* n * 2^16 * limit, exact: sum / den = mean / limit */
     uint32_t n;                   /* window length, samples */
     uint32_t pos;                 /* slot of the oldest sample (next to go) */
     uint64_t count;               /* samples seen since asi_init */
@@ -64,10 +67,10 @@ cs_real asi_now(const asi_t *w);
 /* Current window mean of one axis, in g. */
 cs_real asi_mean_g(const asi_t *w, int axis);
 
-/* Largest ASI(t) since init (or asi_reset_max), and where it was:
- * the index of the sample that closed its window, and the times of that
- * window's end and start, in s since sample 0 (the window spans
- * [start, end]; EN 1317 names ASI(t) by the start t). */
+/* Largest ASI(t) since init (or asi_reset_max), and where it was: the times
+ * of the last and the first sample of that window, in s since sample 0
+ * (max_index / fs and (max_index - n + 1) / fs; EN 1317 names ASI(t) by the
+ * window's start t). */
 cs_real asi_max(const asi_t *w);
 double asi_max_end_s(const asi_t *w);
 double asi_max_start_s(const asi_t *w);

@@ -19,10 +19,13 @@
  * (an offset or vibration above onset_g) restarts them too, so they never
  * integrate a long record.
  *
- * Levels (kin_config_default, all configurable): onset_g 0.3 g sits above
- * the noise of a CFC-180 channel at rest (~0.05 g rms) and below the first
- * millisecond of any barrier pulse (a 20 g pulse rises through 0.3 g in well
- * under a millisecond); trigger_g 3 g is out of reach of driving and braking
+ * Levels (kin_config_default, all configurable): onset_g 0.2 g is about
+ * 6 sigma of a crash accelerometer's noise after CFC 180 (NHTSA 10146: 0.11 g
+ * rms raw at 2.8 kHz bandwidth, ~0.035 g after CFC 180) yet only a fraction
+ * of a millisecond into any barrier pulse; the onset error is the time the
+ * pulse takes to rise through onset_g (a 20 g, 100 ms half-sine: 0.3 ms), and
+ * what the integrals miss is below onset_g * that time. A lone noise spike
+ * above onset_g costs nothing: the next quiet sample restarts the integrals; trigger_g 3 g is out of reach of driving and braking
  * (< 1.5 g) yet reached within milliseconds of contact; trigger_n = 0.5 ms
  * rejects single-sample spikes. The trigger level only decides *whether* an
  * impact happened; *when* it began comes from onset_g.
@@ -60,6 +63,8 @@ typedef struct {
     uint32_t run;        /* non-quiet samples since it */
     uint32_t above;      /* consecutive samples beyond the trigger level */
     cs_real sv, sx;      /* unscaled integral sums since quiet */
+    cs_real peak;        /* largest p*a since quiet, and its sample */
+    uint32_t peak_i;
 } kin_track_t;
 
 enum { KIN_ARMED = 0, KIN_EVENT = 1 };
@@ -96,8 +101,9 @@ typedef struct {
     cs_real sv, sx;         /* in event: unscaled sums since onset */
     cs_real close_prev;     /* closing velocity at the previous sample */
     uint32_t quiet_run;     /* in event: consecutive quiet samples */
-    cs_real rebound_run;    /* closing velocity at the start of that run */
-    cs_real t_run;
+    cs_real close_run;      /* closing velocity, dv and time at its start */
+    cs_real dv_run, t_run;
+    int grew;               /* max crush rose since the last zero crossing */
     uint32_t faults;        /* non-finite samples */
     kin_result_t r;
 } kin_t;

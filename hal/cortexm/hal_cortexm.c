@@ -1,0 +1,168 @@
+/* hal_cortexm.c - hal.h on the Cortex-M4F bench board (QEMU mps2-an386).
+ *
+ * Sample source: a tape (tape.h) read from the host by semihosting into a
+ * staging buffer that stands for the ADC's DMA ring; refills happen inside
+ * hal_sample_read, between ticks, like a DMA half-transfer. Paced mode (the
+ * bench image) waits for timer 1's sampling-rate interrupt before handing
+ * out each sample, sleeping in WFI like the product; unpaced mode hands them
+ * out at once (the comparison tests).
+ * Work per tick: timer 0 is read when hal_sample_read returns a sample and
+ * when the core asks for the next one; the difference is the core's whole
+ * tick (filter, ASI, kinematics, logger, prediction, report output), in
+ * timer counts (x40 = instructions under -icount shift=0).
+ * Clock: timer 0 extended to 64 bits. Output: semihosting stdout.
+ * Event store: the .evstore RAM region standing for a flash sector.
+ */
+#include <string.h>
+#include "hal.h"
+#include "board.h"
+#include "semihost.h"
+#include "tape.h"
+#include "bench_hal.h"
+
+#define STAGE_SAMPLES 128   /* 2 KB staging ring */
+_Static_assert(STAGE_SAMPLES * TAPE_SAMPLE_BYTES >= TAPE_MODEL_BYTES, "model block read through the ring");
+
+extern uint8_t __evstore_start[], __evstore_size[];
+
+static struct {
+    int fd, out;
+    hal_source_t src;
+    uint32_t left;                 /* samples still on the tape */
+    uint32_t pos, fill;            /* staging buffer read position / count */
+    uint8_t stage[STAGE_SAMPLES * TAPE_SAMPLE_BYTES];
+    int paced;
+    volatile uint32_t tick_pending;
+    uint32_t clk_last;             /* timer 0 value at the last clock read */
+    uint64_t clk_ticks;
+    uint32_t t_start;              /* timer 0 when the current tick began */
+    int in_tick;
+    bench_stats_t st;
+} hal;
+
+#define rd32 tape_get_u32
+#define rdf tape_get_f32
+
+static int read_all(void *buf, size_t n) { return sh_read(hal.fd, buf, n) == (int)n ? 0 : -1; }
+
+void Timer1_Handler(void)
+{
+    TIMER1->intstatus = 1;        /* write 1 clears */
+    hal.tick_pending++;
+}
+
+int bench_open(const char *path, int paced, bench_config_t *cfg)
+{
+    uint8_t h[TAPE_HEADER_BYTES];
+    memset(&hal.st, 0, sizeof hal.st);
+    hal.out = sh_stdout();
+    hal.fd = sh_open(path, SH_RDONLY_BIN);
+    if (hal.fd < 0) return -1;
+    if (read_all(h, sizeof h) || memcmp(h, TAPE_MAGIC, 8)) return -2;
+    hal.left = rd32(h + 8);
+    hal.src.rate_hz = rdf(h + 12);
+    hal.src.axes = (uint8_t)rd32(h + 16);
+    hal.src.v0_ms = rdf(h + 20);
+    hal.src.range_g = rdf(h + 24);
+    memcpy(&cfg->t0_s, h + 28, 8);
+    cfg->has_model = rd32(h + 36) != 0;
+    if (cfg->has_model) {
+        /* the staging ring is free before the run: read the model through it */
+        if (read_all(hal.stage, TAPE_MODEL_BYTES) || tape_get_model(hal.stage, &cfg->model)) return -3;
+    }
+    hal.pos = hal.fill = 0;
+    hal.paced = paced;
+    TIMER0->ctrl = 0;
+    TIMER0->reload = 0xFFFFFFFFu;
+    TIMER0->value = 0xFFFFFFFFu;
+    TIMER0->ctrl = TIMER_EN;
+    hal.clk_last = TIMER0->value;
+    if (paced) {
+        TIMER1->ctrl = 0;
+        TIMER1->reload = (uint32_t)((float)BOARD_CLOCK_HZ / hal.src.rate_hz + 0.5f) - 1u;
+        TIMER1->value = TIMER1->reload;
+        TIMER1->intstatus = 1;
+        NVIC_ISER0 = 1u << TIMER1_IRQ;
+        TIMER1->ctrl = TIMER_EN | TIMER_IRQEN;
+    }
+    return 0;
+}
+
+const bench_stats_t *bench_stats(void) { return &hal.st; }
+
+int hal_source(hal_source_t *src)
+{
+    if (hal.fd <= 0) return -1;
+    *src = hal.src;
+    return 0;
+}
+
+static void tick_end(uint32_t now)
+{
+    uint32_t d = hal.t_start - now;   /* down-counter */
+    hal.st.sum += d;
+    if (d > hal.st.worst) { hal.st.worst = d; hal.st.worst_index = hal.st.ticks; }
+    hal.st.ticks++;
+}
+
+int hal_sample_read(hal_sample_t *s)
+{
+    uint32_t now = TIMER0->value;
+    if (hal.in_tick) tick_end(now);
+    hal.in_tick = 0;
+    if (hal.pos == hal.fill) {
+        uint32_t want = hal.left < STAGE_SAMPLES ? hal.left : STAGE_SAMPLES;
+        if (want == 0 || read_all(hal.stage, want * TAPE_SAMPLE_BYTES)) return 0;
+        hal.left -= want;
+        hal.pos = 0;
+        hal.fill = want;
+    }
+    if (hal.paced) {
+        while (hal.tick_pending == 0) __asm__ volatile("wfi");
+        __asm__ volatile("cpsid i" ::: "memory");
+        if (hal.tick_pending > 1) hal.st.overruns++;
+        hal.tick_pending = 0;
+        __asm__ volatile("cpsie i" ::: "memory");
+    }
+    const uint8_t *p = hal.stage + hal.pos++ * TAPE_SAMPLE_BYTES;
+    for (int i = 0; i < 3; i++) s->accel_g[i] = rdf(p + 4 * i);
+    s->flags = rd32(p + 12);
+    hal.in_tick = 1;
+    hal.t_start = TIMER0->value;
+    return 1;
+}
+
+void bench_tick_close(void)
+{
+    if (hal.in_tick) tick_end(TIMER0->value);
+    hal.in_tick = 0;
+}
+
+uint32_t hal_clock_us(void)
+{
+    uint32_t now = TIMER0->value;
+    hal.clk_ticks += hal.clk_last - now;
+    hal.clk_last = now;
+    return (uint32_t)(hal.clk_ticks / (BOARD_CLOCK_HZ / 1000000u));
+}
+
+void hal_out_write(const char *text, size_t n)
+{
+    if (n) sh_write(hal.out, text, n);
+}
+
+uint32_t hal_store_size(void) { return (uint32_t)(uintptr_t)__evstore_size; }
+
+int hal_store_write(uint32_t offset, const void *data, size_t n)
+{
+    if (offset > hal_store_size() || n > hal_store_size() - offset) return -1;
+    memcpy(__evstore_start + offset, data, n);
+    return 0;
+}
+
+int hal_store_read(uint32_t offset, void *data, size_t n)
+{
+    if (offset > hal_store_size() || n > hal_store_size() - offset) return -1;
+    memcpy(data, __evstore_start + offset, n);
+    return 0;
+}

@@ -12,11 +12,12 @@
 
 #include "lpm.h"
 
-#define MODEL_MAX_PARAMS 32
+#define MODEL_MAX_PARAMS 40
 
 enum {
     MP_INPUT = 1u << 0,  /* set from the test (mass, impact speed, knots), not fitted */
-    MP_LOG   = 1u << 1   /* search on a log scale (stiffness, damping) */
+    MP_LOG   = 1u << 1,  /* search on a log scale (stiffness, damping) */
+    MP_OPTIONAL = 1u << 2 /* a model file may omit the key; it then takes the value lo */
 };
 
 typedef struct {
@@ -40,7 +41,11 @@ typedef struct model_kind {
     int n_params;
     const model_param_t *params;
     /* Build the system from p[n_params]; returns 0, or -1 with a message in
-     * err when the parameters are inconsistent (e.g. knots out of order). */
+     * err when the parameters are inconsistent (e.g. knots out of order).
+     * The message starts with the offending key and a colon ("x2_m: ...")
+     * so that a model file can point at that key's line.
+     * Conventions: elem[0] is the contact (barrier or vehicle-vehicle) whose
+     * force is reported as contact_force_n; mass 0 is the vehicle (bullet). */
     int (*build)(const double *p, model_sys_t *sys, char *err, unsigned long errlen);
 } model_kind_t;
 
@@ -54,5 +59,41 @@ const model_kind_t *model_kind(const char *name);
 
 /* Index of parameter `name` in kind k, or -1. */
 int model_param_index(const model_kind_t *k, const char *name);
+
+/* The registered kinds, for listing: the i-th (0-based), NULL past the end. */
+const model_kind_t *model_kind_at(int i);
+
+/* Build m's system: m->kind->build(m->p, ...). */
+int model_build(const model_t *m, model_sys_t *sys, char *err, unsigned long errlen);
+
+/* Set m's impact speed parameter ("v0_kmh") if the kind has one; returns 0,
+ * or -1 when it has none. */
+int model_set_v0(model_t *m, double v0_kmh);
+
+/* ---- Helpers for the kinds' builders ------------------------------------ */
+
+/* Number of parameters in a piecewise (F.5) block, in this order:
+ * k1 k2 k3 k4 (N/m) x1_m x2_m cm_m (knots of k over deflection, m)
+ * c1 c2 c3 c4 (Ns/m) v1_ms v2_ms (knots of c over rate, m/s); the top rate
+ * knot (the impact speed of calibration) is passed apart. */
+#define MODEL_PWL_BLOCK 13
+
+/* Fill e's k and c curves from blk[MODEL_PWL_BLOCK] and the top rate knot
+ * vtop_ms. Checks 0 < x1 < x2 < cm, 0 < v1 < v2 < vtop and k, c >= 0; on
+ * failure writes "KEY: what" (KEY = prefix + the block's key name, or
+ * vtop_key) to err and returns -1. */
+int model_pwl_elem(lpm_elem_t *e, const double *blk, double vtop_ms,
+                   const char *prefix, const char *vtop_key, char *err, unsigned long errlen);
+
+/* -1 with "KEY: must be > 0" unless p[0..n) (named by params) are all > 0. */
+int model_need_positive(const double *p, const model_param_t *params, int n, char *err, unsigned long errlen);
+
+/* A Kelvin element (constant k and c) from mass a into b. */
+void model_kelvin_elem(lpm_elem_t *e, int a, int b, double k, double c, unsigned flags);
+
+/* The F.5 / F.6 choice of an `extrapolate` parameter (-1 auto, 0 F.5 hold,
+ * 1 F.6 extrapolate and clamp): auto extrapolates when v0 differs from the
+ * calibration speed. Returns LPM_EXTRAPOLATE or 0; -1 for a bad value. */
+int model_extrapolate_flag(double extrapolate, double v0_kmh, double vcal_kmh);
 
 #endif

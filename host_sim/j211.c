@@ -25,11 +25,11 @@
 /* Decay of the start-up transient across the pad (in units of the section's
  * time constant 1/(zeta*wd)); 10 leaves e^-10 of it. */
 #define PAD_TIME_CONSTANTS 10.0
+#define SAE_RATIO 2.0775   /* J211: section frequency = 2.0775 x CFC */
 
-static double pad_seconds(int cfc)
+static double pad_seconds(double section_hz)
 {
-    double wd = 2.0 * PI * 2.0775 * cfc, zeta = sqrt(0.5);
-    double s = PAD_TIME_CONSTANTS / (zeta * wd);
+    double s = PAD_TIME_CONSTANTS / (sqrt(0.5) * 2.0 * PI * section_hz);
     return s > 0.010 ? s : 0.010;
 }
 
@@ -59,14 +59,17 @@ static void pass(double *e, size_t m, const cfc_coef_t *c, int dir, size_t span)
     }
 }
 
-int j211_filter(double *y, const double *x, size_t n, double fs_hz, int cfc, int variant)
+int j211_phaseless(double *y, const double *x, size_t n, const cfc_coef_t *c, double section_hz,
+                   double fs_hz)
 {
-    cfc_coef_t c;
-    if (!(fs_hz > 0.0) || cfc_design(&c, cfc, fs_hz, variant) != 0) return -1;
     if (n == 0) return 0;
-
-    size_t pad = (size_t)ceil(pad_seconds(cfc) * fs_hz);
+    size_t pad = (size_t)ceil(pad_seconds(section_hz) * fs_hz);
+    /* the starting slope: over about one period of the section's cutoff,
+     * long enough to average sample noise, short enough to be local */
+    size_t span = (size_t)lround(fs_hz / section_hz);
     size_t m = n + 2 * pad;
+    if (span > pad) span = pad;
+    if (span < 1) span = 1;
     double *e = malloc(m * sizeof *e);
     if (!e) return -1;
     double *d = e + pad;               /* d[-pad .. n-1+pad] */
@@ -81,18 +84,18 @@ int j211_filter(double *y, const double *x, size_t n, double fs_hz, int cfc, int
             d[last + kk] = 2.0 * d[last] - d[last - kk];
         }
     }
-
-    /* the starting slope: over about one period of the section's cutoff,
-     * long enough to average sample noise, short enough to be local */
-    size_t span = (size_t)lround(fs_hz / (2.0775 * cfc));
-    if (span < 1) span = 1;
-    if (span > pad) span = pad;
-
-    pass(e, m, &c, +1, span);
-    pass(e, m, &c, -1, span);
+    pass(e, m, c, +1, span);
+    pass(e, m, c, -1, span);
     memcpy(y, d, n * sizeof *y);
     free(e);
     return 0;
 }
 
-double j211_pad_s(int cfc) { return pad_seconds(cfc); }
+int j211_filter(double *y, const double *x, size_t n, double fs_hz, int cfc, int variant)
+{
+    cfc_coef_t c;
+    if (!(fs_hz > 0.0) || cfc_design(&c, cfc, fs_hz, variant) != 0) return -1;
+    return j211_phaseless(y, x, n, &c, SAE_RATIO * cfc, fs_hz);
+}
+
+double j211_pad_s(int cfc) { return pad_seconds(SAE_RATIO * cfc); }

@@ -14,6 +14,7 @@
 #define J211_H
 
 #include <stddef.h>
+#include "cfc.h"
 
 enum { J211_SAE = 0, J211_ISO6487 = 1 };
 
@@ -24,5 +25,13 @@ int j211_filter(double *y, const double *x, size_t n, double fs_hz, int cfc, int
 
 /* The pad length used at each end for class cfc, in seconds. */
 double j211_pad_s(int cfc);
+
+/* The same forward-backward procedure for any two-pole section c whose
+ * Butterworth frequency is section_hz (e.g. the 13 Hz section of EN
+ * 1317-1:2010, host_sim/butter.h): pad 10 ms or 10 time constants, each pass
+ * starting on the slope over one period of section_hz. Returns 0, or -1
+ * when memory runs out. */
+int j211_phaseless(double *y, const double *x, size_t n, const cfc_coef_t *c, double section_hz,
+                   double fs_hz);
 
 #endif

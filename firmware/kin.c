@@ -75,7 +75,7 @@ static int armed(kin_t *k, uint32_t n, cs_real ap, cs_real a)
     for (int j = 0; j < 2; j++) {
         kin_track_t *t = &k->tr[j];
         cs_real pa = j ? a : -a;
-        if (pa < c->onset_g || t->run >= c->max_pre_n) {
+        if (pa <= c->onset_g || t->run >= c->max_pre_n) {
             track_restart(t, n);
         } else {
             cs_real sv = t->sv + (ap + a);
@@ -126,7 +126,7 @@ static void update(kin_t *k, uint32_t n, cs_real a)
         r->peak_g = a;
         r->t_peak_s = t;
     }
-    int quiet = pa < c->onset_g;
+    int quiet = pa <= c->onset_g;
     cs_real close = 0;
     if (r->crush_known) {
         close = c->v0_ms - p * dv;

@@ -6,7 +6,7 @@
  *
  * Onset (t = 0 at first contact, found back without a buffer). For each
  * pulse direction p (-1: the usual frontal pulse, +1: the axis reversed) a
- * sample is "quiet" while p*a < onset_g: the vehicle is still in free travel.
+ * sample is "quiet" while p*a <= onset_g: the vehicle is still in free travel.
  * The module keeps, for both directions, the index of the last quiet sample
  * and the velocity and displacement integrals since it; the integrals restart
  * at every quiet sample. The trigger fires when p*a > trigger_g for
@@ -49,7 +49,7 @@
 #include "cs_real.h"
 
 typedef struct {
-    cs_real onset_g;     /* quiet while p*a < onset_g */
+    cs_real onset_g;     /* quiet while p*a <= onset_g */
     cs_real trigger_g;   /* trigger when p*a > trigger_g ... */
     uint32_t trigger_n;  /* ... for this many consecutive samples (>= 1) */
     uint32_t sep_n;      /* quiet samples after max crush = separation (>= 1) */

@@ -1,12 +1,41 @@
 /* predict.h - on-logger severity prediction with the LPM integrator.
  *
- * Given a calibrated vehicle model and the impact speed, the logger predicts
- * the final maximum crush, its time and the ASI while the crash is going on:
- * at fixed times after contact (PREDICT_AT_S) it starts the model from the
- * measured state (time since contact, velocity, crush so far) and integrates
- * forward, a bounded number of steps per tick, until the model's maximum crush
- * and the end of its pulse are reached. Work per tick is bounded.
- * (Implemented with the target issue; see README.)
+ * Given a calibrated vehicle model (lpm.h; mass 0 is the instrumented
+ * vehicle) and the impact speed, the logger predicts the final maximum crush,
+ * its time and the ASI while the crash is going on: at fixed times after
+ * contact (predict_cfg_t.at_s, default 10, 20, 30 ms) it starts the model
+ * from the measured state and integrates it forward, a bounded number of
+ * steps per tick, until the model's pulse is over.
+ *
+ * Measured state (kin.h, CFC 180 x axis): time since contact t, crush so far
+ * x = kin crush_m, closing velocity v = v0 - p*dv. Every mass of the model
+ * starts at (x, v) (exact for a single-mass model; for several masses the
+ * internal deflections are not measured and start at zero), the deepest
+ * deflection so far is the deepest measured crush.
+ *
+ * Forward: semi-implicit Euler (lpm_step) on a grid of G = round(1 ms * fs)
+ * samples (1 ms at 10 kHz), PREDICT_SUBSTEPS steps per grid interval, at most
+ * PREDICT_GRID_PER_TICK grid intervals per tick. It ends when the vehicle
+ * has passed maximum crush and the model's contact force is zero (free
+ * flight: no later window can raise the ASI), or at PREDICT_HORIZON_S.
+ * Maximum crush: the largest grid x; its time where v crosses zero,
+ * interpolated within the grid interval (as kin.h does).
+ *
+ * ASI (x axis): the 50 ms moving average of the acceleration equals the
+ * velocity change over the window, so on the grid
+ *     ASI(t) = |v(t) - v(t - W*G/fs)| / (W*G/fs) / 12 g,   W = round(50 ms / grid)
+ * with v measured up to the start and modelled after it (a ring of W + 1
+ * grid velocities; before contact v = v0). The predicted ASI is the larger
+ * of the ASI measured so far (all axes, passed in) and the largest forecast
+ * window. At 10 kHz the grid windows are exactly the logger's 50 ms windows
+ * sampled every 10th sample.
+ *
+ * A prediction falls due at the first grid point at or after its at_s (or
+ * the trigger, if that comes later, or when the previous forecast is
+ * finished): at_s in the result is the time it actually started.
+ * Per tick: O(PREDICT_GRID_PER_TICK * PREDICT_SUBSTEPS) model steps, plus
+ * O(W) copying on the tick a forecast starts and on the trigger tick.
+ * No heap, no globals: the model is the caller's const data.
  */
 #ifndef PREDICT_H
 #define PREDICT_H
@@ -14,14 +43,63 @@
 #include <stdint.h>
 #include "cs_real.h"
 #include "lpm.h"
+#include "kin.h"
 
-#define PREDICT_MAX 3   /* predictions at 10, 20, 30 ms after contact */
+#define PREDICT_MAX 3           /* predictions at 10, 20, 30 ms after contact */
+#define PREDICT_WIN_MAX 64      /* most grid intervals in the 50 ms window */
+#define PREDICT_SUBSTEPS 2      /* model steps per grid interval */
+#define PREDICT_GRID_PER_TICK 2 /* grid intervals integrated per tick */
+#define PREDICT_HORIZON_S 0.300 /* longest forecast, s after contact */
 
 typedef struct {
     cs_real at_s;          /* time after contact the prediction was made */
     cs_real max_crush_m;
-    cs_real t_max_crush_s;
+    cs_real t_max_crush_s; /* after contact */
     cs_real asi;
 } predict_result_t;
+
+typedef struct {
+    const lpm_model_t *m;      /* NULL: prediction off */
+    cs_real v0_ms;             /* impact speed, > 0 */
+    cs_real dt;                /* sample step */
+    uint32_t grid_n;           /* samples per grid interval (G) */
+    cs_real grid_dt;           /* G * dt */
+    uint32_t win;              /* W grid intervals per ASI window */
+    cs_real asi_k;             /* 1 / (W * grid_dt * 12 g) */
+    cs_real at_s[PREDICT_MAX]; /* when the predictions fall due */
+    /* measured closing velocity on the grid, ring of win + 1, by grid index */
+    cs_real hist[PREDICT_WIN_MAX + 1];
+    uint32_t hist_next;        /* grid index of the next point to record */
+    int started;               /* the event's history is set up */
+    /* the forecast in progress */
+    int busy;
+    lpm_state_t s;
+    cs_real fw[PREDICT_WIN_MAX + 1]; /* window ring: measured, then modelled */
+    uint32_t fpos;             /* its oldest slot */
+    cs_real t_end;             /* horizon, model time */
+    cs_real asi_meas;          /* ASI measured when the forecast started */
+    cs_real best_x, best_t, v_prev, asi_max;
+    int peaked;                /* passed maximum crush */
+    int next;                  /* the next prediction due */
+    int n_done;
+    predict_result_t res[PREDICT_MAX];
+} predict_t;
+
+/* Set up for model m (NULL = off), impact speed v0_ms and sampling rate.
+ * Returns 0; -1 (prediction off) when v0_ms <= 0, the model has no mass, or
+ * the 50 ms window needs more than PREDICT_WIN_MAX grid intervals. */
+int predict_init(predict_t *p, const lpm_model_t *m, cs_real v0_ms, double fs_hz);
+
+/* Forget the event (keep the configuration), e.g. when the logger rearms. */
+void predict_reset(predict_t *p);
+
+/* One tick, after kin_step: r = the kinematics so far, asi_so_far = the
+ * largest ASI measured in the event up to this sample. Does nothing before
+ * the trigger, without v0 (crush unknown), or when all are done. */
+void predict_step(predict_t *p, const kin_result_t *r, cs_real asi_so_far);
+
+/* Predictions finished so far (0..PREDICT_MAX), in order of at_s. */
+int predict_count(const predict_t *p);
+const predict_result_t *predict_get(const predict_t *p, int i);
 
 #endif

@@ -1,0 +1,170 @@
+/* predict.c - on-logger severity prediction (see predict.h). */
+#include "predict.h"
+#include "cs_math.h"
+
+#define ASI_LIMIT_X_MS2 ((cs_real)(12.0 * CS_G))
+
+static const cs_real default_at_s[PREDICT_MAX] = { (cs_real)0.010, (cs_real)0.020, (cs_real)0.030 };
+
+void predict_reset(predict_t *p)
+{
+    p->started = 0;
+    p->busy = 0;
+    p->hist_next = 0;
+    p->next = 0;
+    p->n_done = 0;
+}
+
+int predict_init(predict_t *p, const lpm_model_t *m, cs_real v0_ms, double fs_hz)
+{
+    double g, w;
+
+    p->m = 0;
+    predict_reset(p);
+    for (int i = 0; i < PREDICT_MAX; i++) p->at_s[i] = default_at_s[i];
+    if (!m || m->n_mass < 1 || !(v0_ms > 0) || !(fs_hz > 0))
+        return m ? -1 : 0;
+    g = (double)(uint32_t)(0.001 * fs_hz + 0.5);
+    if (g < 1) g = 1;
+    w = (double)(uint32_t)(0.050 * fs_hz / g + 0.5);
+    if (w < 1 || w > PREDICT_WIN_MAX)
+        return -1;
+    p->m = m;
+    p->v0_ms = v0_ms;
+    p->dt = (cs_real)(1.0 / fs_hz);
+    p->grid_n = (uint32_t)g;
+    p->grid_dt = (cs_real)(g / fs_hz);
+    p->win = (uint32_t)w;
+    p->asi_k = (cs_real)(1.0 / (w * g / fs_hz)) / ASI_LIMIT_X_MS2;
+    return 0;
+}
+
+/* Measured closing velocity at grid index j (v0 before contact). */
+static cs_real hist_at(const predict_t *p, int64_t j)
+{
+    return j < 0 ? p->v0_ms : p->hist[(uint32_t)j % (p->win + 1)];
+}
+
+static cs_real closing(const predict_t *p, const kin_result_t *r)
+{
+    return p->v0_ms - (cs_real)r->pol * r->dv_ms;
+}
+
+/* Record the grid points up to sample k after contact. On the trigger tick
+ * the points since contact are filled in along the straight line from
+ * (0, v0) to (k, v): the detector has not kept them (at most W + 1 points). */
+static void record(predict_t *p, uint32_t k, cs_real v)
+{
+    uint32_t last = k / p->grid_n;
+    uint32_t j = p->hist_next;
+    if (last >= j + p->win) j = last - p->win;
+    for (; j <= last; j++)
+        p->hist[j % (p->win + 1)] = j * p->grid_n == k ? v
+            : p->v0_ms + (v - p->v0_ms) * (cs_real)(j * p->grid_n) / (cs_real)k;
+    p->hist_next = last + 1;
+}
+
+static void start(predict_t *p, const kin_result_t *r, uint32_t k, cs_real asi_so_far)
+{
+    const lpm_model_t *m = p->m;
+    uint32_t j = k / p->grid_n;
+    cs_real x = r->crush_m, v = closing(p, r);
+    cs_real deepest = r->max_crush_m > x ? r->max_crush_m : x;
+
+    p->s.t = (cs_real)k * p->dt;
+    for (int i = 0; i < LPM_MAX_MASS; i++) {
+        p->s.x[i] = i < m->n_mass ? x : 0;
+        p->s.v[i] = i < m->n_mass ? v : 0;
+    }
+    for (int e = 0; e < LPM_MAX_ELEM; e++) {
+        cs_real d = 0;
+        if (e < m->n_elem)
+            d = (m->elem[e].b == LPM_GROUND ? deepest : 0) - m->elem[e].gap;
+        p->s.dmax[e] = d > 0 ? d : 0;
+    }
+    lpm_eval(&p->s, m);
+    for (uint32_t i = 0; i <= p->win; i++)   /* oldest (j - W) first */
+        p->fw[i] = hist_at(p, (int64_t)j - (int64_t)p->win + (int64_t)i);
+    p->fpos = 0;
+    p->t_end = (cs_real)PREDICT_HORIZON_S;
+    p->asi_meas = asi_so_far;
+    p->asi_max = 0;
+    p->best_x = x;
+    p->best_t = p->s.t;
+    p->v_prev = v;
+    p->peaked = r->crush_done;
+    if (p->peaked) {
+        p->best_x = r->max_crush_m;
+        p->best_t = r->t_max_crush_s;
+    }
+    p->res[p->n_done].at_s = p->s.t;
+    p->busy = 1;
+}
+
+static void finish(predict_t *p)
+{
+    predict_result_t *o = &p->res[p->n_done++];
+    o->max_crush_m = p->best_x;
+    o->t_max_crush_s = p->peaked ? p->best_t : p->s.t;  /* horizon reached */
+    o->asi = p->asi_max > p->asi_meas ? p->asi_max : p->asi_meas;
+    p->busy = 0;
+    p->next++;
+}
+
+/* One grid interval of the model. Returns 1 when the forecast is over. */
+static int advance(predict_t *p)
+{
+    const lpm_model_t *m = p->m;
+    cs_real v, dv, a;
+    uint32_t ring = p->win + 1, partner = p->fpos + 1 == ring ? 0 : p->fpos + 1;
+
+    lpm_step(&p->s, m, p->grid_dt, PREDICT_SUBSTEPS);
+    v = p->s.v[0];
+    if (p->s.x[0] > p->best_x && !p->peaked) p->best_x = p->s.x[0];
+    if (!p->peaked && v <= 0) {
+        p->peaked = 1;
+        p->best_t = p->s.t - p->grid_dt * (-v) / (p->v_prev - v);
+    }
+    p->v_prev = v;
+    /* the ring holds points j-W .. j: the new point j+1 pairs with j+1-W,
+     * and takes the slot of j-W, which no window needs any more */
+    dv = v - p->fw[partner];
+    p->fw[p->fpos] = v;
+    p->fpos = partner;
+    a = (dv < 0 ? -dv : dv) * p->asi_k;
+    if (a > p->asi_max) p->asi_max = a;
+    return (p->peaked && p->s.acc[0] == 0) || p->s.t >= p->t_end;
+}
+
+void predict_step(predict_t *p, const kin_result_t *r, cs_real asi_so_far)
+{
+    uint32_t k;
+
+    if (!p->m || !r->triggered || !r->crush_known || p->next >= PREDICT_MAX)
+        return;
+    k = (uint32_t)(r->t_s / p->dt + (cs_real)0.5);
+    if (!p->started || k % p->grid_n == 0) {
+        record(p, k, closing(p, r));
+        p->started = 1;
+    }
+    if (p->busy) {
+        for (int i = 0; i < PREDICT_GRID_PER_TICK; i++)
+            if (advance(p)) {
+                finish(p);
+                break;
+            }
+        return;
+    }
+    if (k % p->grid_n == 0 && r->t_s + p->dt / 2 >= p->at_s[p->next])
+        start(p, r, k, asi_so_far);
+}
+
+int predict_count(const predict_t *p)
+{
+    return p->n_done;
+}
+
+const predict_result_t *predict_get(const predict_t *p, int i)
+{
+    return (i >= 0 && i < p->n_done) ? &p->res[i] : 0;
+}

@@ -1,4 +1,88 @@
-/* placeholder until the replay command lands */
+/* cmd_replay.c - `crashsim replay FILE [--json] [--mass KG] [--v0 KMH] [--realtime]`:
+ * the firmware logger core run over a recording through the host HAL. */
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 #include "cmd.h"
-int cmd_replay(int argc, char **argv) { (void)argc; (void)argv; fprintf(stderr, "crashsim replay: not built yet\n"); return 1; }
+#include "hal_host.h"
+#include "replay.h"
+
+static int usage(void)
+{
+    fprintf(stderr, "usage: crashsim replay FILE [--json] [--mass KG] [--v0 KMH] [--realtime]\n"
+                    "  FILE: CSV (time_s,accel_g[,ay_g,az_g]), NHTSA .EV5/.NNN, ISO-MME folder or .mme\n");
+    return 2;
+}
+
+static int number_arg(const char *opt, const char *s, double lo, double hi, double *v)
+{
+    char *end;
+    double x = s ? strtod(s, &end) : 0;
+    if (!s || end == s || *end || !(x >= lo && x <= hi)) {
+        fprintf(stderr, "crashsim replay: %s needs a number in [%g, %g], got '%s'\n", opt, lo, hi, s ? s : "");
+        return -1;
+    }
+    *v = x;
+    return 0;
+}
+
+int cmd_replay(int argc, char **argv)
+{
+    const char *path = NULL;
+    int json = 0, realtime = 0;
+    double mass = -1, v0 = -1;
+    for (int i = 0; i < argc; i++) {
+        if (!strcmp(argv[i], "--json")) json = 1;
+        else if (!strcmp(argv[i], "--realtime")) realtime = 1;
+        else if (!strcmp(argv[i], "--mass")) {
+            if (number_arg("--mass", i + 1 < argc ? argv[++i] : NULL, 1, 1e6, &mass)) return 2;
+        } else if (!strcmp(argv[i], "--v0")) {
+            if (number_arg("--v0", i + 1 < argc ? argv[++i] : NULL, 0.1, 400, &v0)) return 2;
+        } else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
+            usage();
+            return 0;
+        } else if (argv[i][0] == '-' && argv[i][1]) {
+            fprintf(stderr, "crashsim replay: unknown option '%s'\n", argv[i]);
+            return usage();
+        } else if (path) {
+            fprintf(stderr, "crashsim replay: one FILE only ('%s' and '%s')\n", path, argv[i]);
+            return usage();
+        } else {
+            path = argv[i];
+        }
+    }
+    if (!path) return usage();
+
+    record_t rec;
+    char err[512];
+    if (record_read(&rec, path, err, sizeof err) != 0) {
+        fprintf(stderr, "crashsim replay: %s\n", err);
+        return 1;
+    }
+    if (mass > 0) rec.mass_kg = mass;
+    if (v0 > 0) rec.v0_kmh = v0;
+    replay_opts_t opt = {0};
+    opt.realtime = realtime;
+    static replay_result_t res;
+    if (replay_run(&rec, &opt, &res, err, sizeof err) != 0) {
+        fprintf(stderr, "crashsim replay: %s\n", err);
+        record_free(&rec);
+        return 1;
+    }
+    static char out[8192];
+    int n = json ? report_json(out, sizeof out, &res.report, &res.meta)
+                 : report_text(out, sizeof out, &res.report, &res.meta);
+    if (n < 0) {
+        fprintf(stderr, "crashsim replay: report longer than %zu bytes\n", sizeof out);
+        record_free(&rec);
+        return 1;
+    }
+    fputs(out, stdout);
+    if (!json) {
+        size_t dropped;
+        const char *console = hal_host_console(&dropped);
+        if (*console) printf("\nLogger console (what the firmware wrote through hal_out_write)\n%s", console);
+    }
+    record_free(&rec);
+    return 0;
+}

@@ -1,0 +1,518 @@
+/* logger.c - the logger state machine (see logger.h). */
+#include "logger.h"
+#include "cs_math.h"
+
+static uint32_t samples_of(double fs_hz, double s)
+{
+    double n = fs_hz * s + 0.5;
+    return n < 1.0 ? 1u : (uint32_t)n;
+}
+
+const char *logger_state_name(int state)
+{
+    switch (state) {
+    case LOGGER_ARMED: return "armed";
+    case LOGGER_IN_EVENT: return "in event";
+    case LOGGER_POST_EVENT: return "post event";
+    case LOGGER_REPORT: return "report";
+    case LOGGER_DONE: return "done";
+    default: return "?";
+    }
+}
+
+void logger_cfg_default(logger_cfg_t *c, const hal_source_t *src)
+{
+    c->rate_hz = src->rate_hz;
+    c->axes = src->axes;
+    c->v0_ms = src->v0_ms;
+    c->range_g = src->range_g;
+    c->cfc = 180;
+    /* 1 g: above the ringing of a stopped car's structure after CFC 180,
+     * below any crash pulse; held 10 ms (a few periods of body modes). */
+    c->quiet_g = (cs_real)1.0;
+    c->quiet_s = (cs_real)0.010;
+    c->post_s = (cs_real)0.060;       /* the 50 ms ASI window plus margin */
+    c->max_event_s = (cs_real)1.0;    /* barrier impacts with sliding last < 1 s */
+    c->rearm = 1;
+    c->t0_s = 0.0;
+    kin_config_default(&c->kin, (double)src->rate_hz, src->v0_ms);
+}
+
+int logger_init(logger_t *lg, const logger_cfg_t *c)
+{
+    static const logger_report_t none;
+    double fs = (double)c->rate_hz;
+    if (!(fs > 0) || c->axes < 1 || c->axes > CS_AXES) return -1;
+    if (!(c->quiet_g > 0) || !(c->quiet_s > 0) || !(c->max_event_s > 0) || !(c->post_s >= 0)) return -1;
+    lg->cfg = *c;
+    lg->cfg.kin.v0_ms = c->v0_ms;   /* one impact speed for the whole logger */
+    if (cfc_design(&lg->coef, c->cfc, fs, CFC_SAE) != 0) return -1;
+    if (asi_init(&lg->asi, fs) != 0) return -1;
+    if (kin_init(&lg->kin, &lg->cfg.kin, fs) != 0) return -1;
+    for (int a = 0; a < CS_AXES; a++) {
+        cfc_init(&lg->filt[a], &lg->coef, (cs_real)0);
+        lg->last_good[a] = 0;
+        lg->f[a] = 0;
+    }
+    lg->delay_s = (cs_real)cfc_delay_s(&lg->coef, fs);
+    lg->state = LOGGER_ARMED;
+    lg->ended = 0;
+    lg->n = 0;
+    lg->faults = lg->fault_kinds = lg->event_faults = 0;
+    lg->quiet_n = lg->post_n = 0;
+    lg->quiet_need = samples_of(fs, (double)c->quiet_s);
+    lg->post_need = samples_of(fs, (double)c->post_s);
+    if (lg->post_need < lg->asi.n) lg->post_need = lg->asi.n;  /* the window must pass the pulse */
+    lg->max_event_n = samples_of(fs, (double)c->max_event_s);
+    lg->event_start = 0;
+    lg->seq = 0;
+    lg->slot_offset = 0;
+    lg->store_ok = 0;
+    lg->pulse_n = 0;
+    lg->pulse_decim = samples_of(fs, 1.0 / LOGGER_PULSE_HZ);
+    lg->pulse_phase = 0;
+    lg->fl_a = lg->fl_b = 0;
+    lg->step = 0;
+    lg->line_n = 0;
+    lg->reports = 0;
+    lg->report = none;
+    /* PREDICT HOOK: predict_init(&lg->pred, ...); */
+    return 0;
+}
+
+/* ---- event record helpers ------------------------------------------------ */
+
+static uint32_t float_bits(cs_real x)
+{
+    union { float f; uint32_t u; } v;
+    v.f = (float)x;
+    return v.u;
+}
+
+static cs_real bits_float(uint32_t u)
+{
+    union { float f; uint32_t u; } v;
+    v.u = u;
+    return (cs_real)v.f;
+}
+
+static void fletcher(uint32_t *a, uint32_t *b, const uint8_t *p, uint32_t n)
+{
+    for (uint32_t i = 0; i < n; i++) {   /* ticks pass n <= 32 */
+        *a = (*a + p[i]) % 65535u;
+        *b = (*b + *a) % 65535u;
+    }
+}
+
+static void put_le32(uint8_t *p, uint32_t w)
+{
+    p[0] = (uint8_t)w;
+    p[1] = (uint8_t)(w >> 8);
+    p[2] = (uint8_t)(w >> 16);
+    p[3] = (uint8_t)(w >> 24);
+}
+
+static uint32_t get_le32(const uint8_t *p)
+{
+    return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;
+}
+
+/* Write words [from, from+n) of lg->words to the slot, adding them to the
+ * checksum when they are summary words. */
+static void store_words(logger_t *lg, uint32_t from, uint32_t n, int sum)
+{
+    uint8_t buf[32];
+    for (uint32_t i = 0; i < n; i++) put_le32(buf + 4 * i, lg->words[from + i]);
+    if (sum) fletcher(&lg->fl_a, &lg->fl_b, buf, 4 * n);
+    if (lg->store_ok && hal_store_write(lg->slot_offset + 4u * from, buf, 4u * n) != 0) lg->store_ok = 0;
+}
+
+static void pulse_sample(logger_t *lg)
+{
+    if (!lg->store_ok || lg->pulse_n >= LOGGER_PULSE_MAX) return;
+    if (lg->pulse_phase++ % lg->pulse_decim) return;
+    cs_real q = lg->f[0] * (cs_real)(1.0 / LOGGER_PULSE_LSB_G);
+    int32_t v = q > (cs_real)32767 ? 32767 : q < (cs_real)-32767 ? -32767
+              : (int32_t)(q + (q < 0 ? (cs_real)-0.5 : (cs_real)0.5));
+    uint8_t b[2] = {(uint8_t)(uint16_t)v, (uint8_t)((uint16_t)v >> 8)};
+    fletcher(&lg->fl_a, &lg->fl_b, b, 2);
+    uint32_t off = lg->slot_offset + 4u * LOGGER_REC_WORDS + 2u * lg->pulse_n;
+    if (hal_store_write(off, b, 2) != 0) lg->store_ok = 0;
+    else lg->pulse_n++;
+}
+
+/* ---- console text without stdio ------------------------------------------ */
+
+static uint32_t put_str(char *p, const char *s)
+{
+    uint32_t n = 0;
+    while (s[n]) { p[n] = s[n]; n++; }
+    return n;
+}
+
+static uint32_t put_uint(char *p, uint32_t v)
+{
+    char tmp[10];
+    uint32_t k = 0, n = 0;
+    do { tmp[k++] = (char)('0' + v % 10u); v /= 10u; } while (v);
+    while (k) p[n++] = tmp[--k];
+    return n;
+}
+
+/* x with `dec` decimals (|x| < 4e9 / 10^dec), rounded half away from zero. */
+static uint32_t put_fixed(char *p, cs_real x, int dec, int plus)
+{
+    uint32_t n = 0, scale = 1;
+    for (int i = 0; i < dec; i++) scale *= 10u;   /* dec <= 4 */
+    if (x < 0) { p[n++] = '-'; x = -x; }
+    else if (plus) p[n++] = '+';
+    double v = (double)x * (double)scale + 0.5;
+    if (!(v < 4e9)) return n + put_str(p + n, "overflow");
+    uint32_t u = (uint32_t)v;
+    n += put_uint(p + n, u / scale);
+    if (dec) {
+        p[n++] = '.';
+        uint32_t f = u % scale;
+        for (uint32_t s = scale / 10u; s; s /= 10u) { p[n++] = (char)('0' + f / s); f %= s; }
+    }
+    return n;
+}
+
+/* The step-th piece of the console summary into lg->line; 0 when done. */
+static uint32_t summary_piece(logger_t *lg, uint32_t step)
+{
+    const logger_report_t *r = &lg->report;
+    char *p = lg->line;
+    uint32_t n = 0;
+    switch (step) {
+    case 0:
+        n += put_str(p, "logger: event ");
+        n += put_uint(p + n, r->seq);
+        n += put_str(p + n, ": contact t=");
+        n += put_fixed(p + n, r->trigger_time_s, 4, 1);
+        n += put_str(p + n, " s");
+        break;
+    case 1:
+        n += put_str(p, ", ASI ");
+        n += put_fixed(p + n, r->asi, 3, 0);
+        n += put_str(p + n, " (");
+        n += put_str(p + n, r->asi_class);
+        n += put_str(p + n, ")");
+        break;
+    case 2:
+        n += put_str(p, ", dv ");
+        n += put_fixed(p + n, r->delta_v_kmh, 2, 0);
+        n += put_str(p + n, " km/h");
+        break;
+    case 3:
+        if (r->crush_known) {
+            n += put_str(p, ", crush ");
+            n += put_fixed(p + n, r->max_crush_m, 3, 0);
+            n += put_str(p + n, " m at ");
+            n += put_fixed(p + n, r->t_max_crush_s, 4, 1);
+            n += put_str(p + n, " s");
+        } else {
+            n += put_str(p, ", crush unknown (no v0)");
+        }
+        break;
+    case 4:
+        n += put_str(p, ", peak ");
+        n += put_fixed(p + n, r->peak_g, 1, 0);
+        n += put_str(p + n, " g");
+        break;
+    case 5:
+        n += put_str(p, ", faults ");
+        n += put_uint(p + n, r->faults);
+        n += put_str(p + n, "\n");
+        break;
+    default:
+        return 0;
+    }
+    return n;
+}
+
+/* ---- the event ------------------------------------------------------------ */
+
+static void copy_class(char *dst, const char *src)
+{
+    int i = 0;
+    for (; src[i] && i < 7; i++) dst[i] = src[i];
+    dst[i] = 0;
+}
+
+static void start_event(logger_t *lg)
+{
+    lg->seq++;
+    lg->event_start = lg->n - 1;
+    lg->event_faults = 0;
+    lg->quiet_n = lg->post_n = 0;
+    lg->pulse_n = 0;
+    lg->pulse_phase = 0;
+    lg->fl_a = lg->fl_b = 0;
+    asi_reset_max(&lg->asi);
+    uint32_t slots = hal_store_size() / LOGGER_SLOT_BYTES;
+    lg->store_ok = slots > 0;
+    if (lg->store_ok) {
+        lg->slot_offset = ((lg->seq - 1u) % slots) * LOGGER_SLOT_BYTES;
+        uint8_t zero[4] = {0, 0, 0, 0};   /* void the old header first */
+        if (hal_store_write(lg->slot_offset, zero, 4) != 0) lg->store_ok = 0;
+    }
+}
+
+/* Freeze the figures (first REPORT tick): O(1). */
+static void freeze(logger_t *lg, int reason)
+{
+    static const logger_report_t none;
+    const kin_result_t *k = kin_result(&lg->kin);
+    logger_report_t *r = &lg->report;
+    double fs = (double)lg->cfg.rate_hz;
+    double onset = lg->cfg.t0_s + (double)k->onset_index / fs - (double)lg->delay_s;
+    *r = none;
+    r->seq = lg->seq;
+    r->triggered = 1;
+    r->samples = lg->n;
+    r->onset_index = k->onset_index;
+    r->trigger_index = k->trigger_index;
+    r->event_samples = lg->n - lg->event_start;
+    r->faults = lg->faults;
+    r->event_faults = lg->event_faults;
+    r->fault_kinds = lg->fault_kinds;
+    r->end_reason = (uint8_t)reason;
+    r->axes = lg->cfg.axes;
+    r->crush_known = k->crush_known;
+    r->separated = k->separated;
+    r->rate_hz = lg->cfg.rate_hz;
+    r->v0_kmh = lg->cfg.v0_ms * (cs_real)3.6;
+    r->trigger_time_s = (cs_real)onset;
+    r->asi = asi_max(&lg->asi);
+    r->asi_time_s = (cs_real)(lg->cfg.t0_s + asi_max_start_s(&lg->asi) - (double)lg->delay_s);
+    copy_class(r->asi_class, asi_class(r->asi));
+    r->delta_v_kmh = k->delta_v_kmh;
+    r->max_crush_m = k->crush_known ? k->max_crush_m : (cs_real)0;
+    r->t_max_crush_s = k->crush_known ? (cs_real)(onset + (double)k->t_max_crush_s) : (cs_real)0;
+    r->peak_g = k->peak_g;
+    r->t_peak_s = (cs_real)(onset + (double)k->t_peak_s);
+    r->rebound_kmh = k->crush_known ? -k->rebound_kmh : (cs_real)0;
+    r->delay_s = lg->delay_s;
+    r->pulse_n = lg->pulse_n;
+    r->pulse_decim = lg->pulse_decim;
+    r->n_pred = 0;
+    /* PREDICT HOOK: copy lg->pred's results into r->pred[], r->n_pred. */
+
+    uint32_t *w = lg->words + 4;
+    w[LREC_SAMPLES] = r->samples;
+    w[LREC_ONSET] = r->onset_index;
+    w[LREC_TRIGGER] = r->trigger_index;
+    w[LREC_EVENT_SAMPLES] = r->event_samples;
+    w[LREC_FAULTS] = r->faults;
+    w[LREC_EVENT_FAULTS] = r->event_faults;
+    w[LREC_FAULT_KINDS] = r->fault_kinds;
+    w[LREC_BITS] = (uint32_t)r->end_reason | (uint32_t)r->axes << 8 |
+                   (uint32_t)(r->crush_known != 0) << 16 | (uint32_t)(r->separated != 0) << 17;
+    w[LREC_RATE_HZ] = float_bits(r->rate_hz);
+    w[LREC_V0_KMH] = float_bits(r->v0_kmh);
+    w[LREC_TRIGGER_TIME] = float_bits(r->trigger_time_s);
+    w[LREC_ASI] = float_bits(r->asi);
+    w[LREC_ASI_TIME] = float_bits(r->asi_time_s);
+    w[LREC_DELTA_V] = float_bits(r->delta_v_kmh);
+    w[LREC_MAX_CRUSH] = float_bits(r->max_crush_m);
+    w[LREC_T_MAX_CRUSH] = float_bits(r->t_max_crush_s);
+    w[LREC_PEAK] = float_bits(r->peak_g);
+    w[LREC_T_PEAK] = float_bits(r->t_peak_s);
+    w[LREC_REBOUND] = float_bits(r->rebound_kmh);
+    w[LREC_DELAY] = float_bits(r->delay_s);
+    w[LREC_PULSE_N] = r->pulse_n;
+    w[LREC_PULSE_DECIM] = r->pulse_decim;
+    w[LREC_N_PRED] = r->n_pred;
+    for (int i = 0; i < PREDICT_MAX; i++) {
+        const predict_result_t *p = &r->pred[i];
+        w[LREC_PRED + 4 * i + 0] = float_bits(p->at_s);
+        w[LREC_PRED + 4 * i + 1] = float_bits(p->max_crush_m);
+        w[LREC_PRED + 4 * i + 2] = float_bits(p->t_max_crush_s);
+        w[LREC_PRED + 4 * i + 3] = float_bits(p->asi);
+    }
+    lg->words[0] = LOGGER_REC_MAGIC;
+    lg->words[1] = LOGGER_REC_VERSION | (uint32_t)LOGGER_REC_WORDS << 16;
+    lg->words[2] = lg->seq;
+    lg->step = 0;
+}
+
+#define SUMMARY_CHUNKS ((LREC_SUMMARY_WORDS + 7) / 8)
+
+/* One REPORT step; returns 1 when the report is complete. */
+static int report_step(logger_t *lg)
+{
+    uint32_t s = lg->step++;
+    if (s < SUMMARY_CHUNKS) {
+        uint32_t from = 4u + 8u * s, left = LOGGER_REC_WORDS - from;
+        store_words(lg, from, left < 8u ? left : 8u, 1);
+        return 0;
+    }
+    if (s == SUMMARY_CHUNKS) {
+        lg->words[3] = lg->fl_b << 16 | lg->fl_a;
+        store_words(lg, 0, 4, 0);
+        lg->report.stored = lg->store_ok;
+        return 0;
+    }
+    uint32_t n = summary_piece(lg, s - SUMMARY_CHUNKS - 1u);
+    if (n) {
+        hal_out_write(lg->line, n);
+        return 0;
+    }
+    lg->reports++;
+    return 1;
+}
+
+/* ---- the tick ------------------------------------------------------------- */
+
+/* Check, substitute and filter one sample; 1 when any active axis is loud. */
+static int take_sample(logger_t *lg, const hal_sample_t *s)
+{
+    uint32_t kinds = 0;
+    if (s->flags & HAL_SAMPLE_MISSING) kinds |= LOGGER_FAULT_MISSING;
+    if (s->flags & HAL_SAMPLE_OVERLOAD) kinds |= LOGGER_FAULT_OVERLOAD;
+    cs_real a[CS_AXES] = {0, 0, 0};
+    int loud = 0;
+    for (int i = 0; i < lg->cfg.axes; i++) {
+        cs_real x = s->accel_g[i];
+        uint32_t k = kinds;
+        if (!cs_finite(x)) k |= LOGGER_FAULT_NONFINITE;
+        else if (lg->cfg.range_g > 0 && (x > lg->cfg.range_g || x < -lg->cfg.range_g)) k |= LOGGER_FAULT_RANGE;
+        if (k) {
+            x = lg->last_good[i];
+            kinds |= k;
+        } else {
+            lg->last_good[i] = x;
+        }
+        a[i] = lg->f[i] = cfc_step(&lg->filt[i], x);
+        if (a[i] >= lg->cfg.quiet_g || a[i] <= -lg->cfg.quiet_g) loud = 1;
+    }
+    if (kinds) {
+        lg->faults++;
+        lg->fault_kinds |= kinds;
+        if (lg->state == LOGGER_IN_EVENT || lg->state == LOGGER_POST_EVENT) lg->event_faults++;
+    }
+    lg->n++;
+    int was_armed = lg->state == LOGGER_ARMED;
+    kin_step(&lg->kin, a[0]);   /* also in REPORT: kin's sample count stays the logger's */
+    if (was_armed && kin_result(&lg->kin)->triggered) {
+        start_event(lg);
+        lg->state = LOGGER_IN_EVENT;
+    }
+    asi_step(&lg->asi, a);
+    /* PREDICT HOOK: in IN_EVENT / POST_EVENT, predict_tick(&lg->pred, kin_result(&lg->kin)); */
+    return loud;
+}
+
+int logger_tick(logger_t *lg)
+{
+    if (lg->state == LOGGER_DONE) return LOGGER_DONE;
+    hal_sample_t s;
+    int got = !lg->ended && hal_sample_read(&s);
+    if (!got) lg->ended = 1;
+    int loud = got ? take_sample(lg, &s) : 0;
+    switch (lg->state) {
+    case LOGGER_ARMED:
+        if (!got) lg->state = LOGGER_DONE;
+        break;
+    case LOGGER_IN_EVENT:
+    case LOGGER_POST_EVENT:
+        if (got) pulse_sample(lg);
+        if (!got) {
+            freeze(lg, LOGGER_END_SOURCE);
+            lg->state = LOGGER_REPORT;
+        } else if (lg->n - lg->event_start >= lg->max_event_n) {
+            freeze(lg, LOGGER_END_MAX_LENGTH);
+            lg->state = LOGGER_REPORT;
+        } else if (loud) {
+            lg->quiet_n = lg->post_n = 0;
+            lg->state = LOGGER_IN_EVENT;
+        } else if (lg->state == LOGGER_IN_EVENT) {
+            if (++lg->quiet_n >= lg->quiet_need) {
+                lg->state = LOGGER_POST_EVENT;
+                lg->post_n = 0;
+            }
+        } else if (++lg->post_n >= lg->post_need) {
+            freeze(lg, LOGGER_END_QUIET);
+            lg->state = LOGGER_REPORT;
+        }
+        break;
+    case LOGGER_REPORT:
+        if (report_step(lg)) {
+            if (lg->ended || !lg->cfg.rearm) {
+                lg->state = LOGGER_DONE;
+            } else {
+                kin_rearm(&lg->kin);
+                lg->state = LOGGER_ARMED;
+            }
+        }
+        break;
+    default:
+        break;
+    }
+    return lg->state;
+}
+
+/* ---- reading a record back (host tools, tests, the bench image) ----------- */
+
+int logger_rec_decode(const uint8_t *bytes, uint32_t n, logger_report_t *rep,
+                      cs_real *pulse_out, uint32_t pulse_cap)
+{
+    static const logger_report_t none;
+    if (n < 4u * LOGGER_REC_WORDS) return -1;
+    if (get_le32(bytes) != LOGGER_REC_MAGIC) return -1;
+    if (get_le32(bytes + 4) != (LOGGER_REC_VERSION | (uint32_t)LOGGER_REC_WORDS << 16)) return -1;
+    const uint8_t *w = bytes + 16;
+    uint32_t pulse_n = get_le32(w + 4 * LREC_PULSE_N);
+    if (pulse_n > LOGGER_PULSE_MAX || n < 4u * LOGGER_REC_WORDS + 2u * pulse_n) return -1;
+    const uint8_t *pulse = bytes + 4u * LOGGER_REC_WORDS;
+    uint32_t a = 0, b = 0;   /* in the order written: pulse, then summary */
+    fletcher(&a, &b, pulse, 2u * pulse_n);
+    fletcher(&a, &b, w, 4u * LREC_SUMMARY_WORDS);
+    if (get_le32(bytes + 12) != (b << 16 | a)) return -1;
+    *rep = none;
+    rep->seq = get_le32(bytes + 8);
+    rep->triggered = 1;
+    rep->samples = get_le32(w + 4 * LREC_SAMPLES);
+    rep->onset_index = get_le32(w + 4 * LREC_ONSET);
+    rep->trigger_index = get_le32(w + 4 * LREC_TRIGGER);
+    rep->event_samples = get_le32(w + 4 * LREC_EVENT_SAMPLES);
+    rep->faults = get_le32(w + 4 * LREC_FAULTS);
+    rep->event_faults = get_le32(w + 4 * LREC_EVENT_FAULTS);
+    rep->fault_kinds = get_le32(w + 4 * LREC_FAULT_KINDS);
+    uint32_t bits = get_le32(w + 4 * LREC_BITS);
+    rep->end_reason = (uint8_t)bits;
+    rep->axes = (uint8_t)(bits >> 8);
+    rep->crush_known = (bits >> 16) & 1u;
+    rep->separated = (bits >> 17) & 1u;
+    rep->stored = 1;
+    rep->rate_hz = bits_float(get_le32(w + 4 * LREC_RATE_HZ));
+    rep->v0_kmh = bits_float(get_le32(w + 4 * LREC_V0_KMH));
+    rep->trigger_time_s = bits_float(get_le32(w + 4 * LREC_TRIGGER_TIME));
+    rep->asi = bits_float(get_le32(w + 4 * LREC_ASI));
+    rep->asi_time_s = bits_float(get_le32(w + 4 * LREC_ASI_TIME));
+    copy_class(rep->asi_class, asi_class(rep->asi));
+    rep->delta_v_kmh = bits_float(get_le32(w + 4 * LREC_DELTA_V));
+    rep->max_crush_m = bits_float(get_le32(w + 4 * LREC_MAX_CRUSH));
+    rep->t_max_crush_s = bits_float(get_le32(w + 4 * LREC_T_MAX_CRUSH));
+    rep->peak_g = bits_float(get_le32(w + 4 * LREC_PEAK));
+    rep->t_peak_s = bits_float(get_le32(w + 4 * LREC_T_PEAK));
+    rep->rebound_kmh = bits_float(get_le32(w + 4 * LREC_REBOUND));
+    rep->delay_s = bits_float(get_le32(w + 4 * LREC_DELAY));
+    rep->pulse_n = pulse_n;
+    rep->pulse_decim = get_le32(w + 4 * LREC_PULSE_DECIM);
+    uint32_t np = get_le32(w + 4 * LREC_N_PRED);
+    rep->n_pred = (uint8_t)(np > PREDICT_MAX ? PREDICT_MAX : np);
+    for (int i = 0; i < PREDICT_MAX; i++) {
+        predict_result_t *p = &rep->pred[i];
+        p->at_s = bits_float(get_le32(w + 4 * (LREC_PRED + 4 * i + 0)));
+        p->max_crush_m = bits_float(get_le32(w + 4 * (LREC_PRED + 4 * i + 1)));
+        p->t_max_crush_s = bits_float(get_le32(w + 4 * (LREC_PRED + 4 * i + 2)));
+        p->asi = bits_float(get_le32(w + 4 * (LREC_PRED + 4 * i + 3)));
+    }
+    for (uint32_t i = 0; pulse_out && i < pulse_n && i < pulse_cap; i++) {
+        int16_t v = (int16_t)(uint16_t)(pulse[2 * i] | pulse[2 * i + 1] << 8);
+        pulse_out[i] = (cs_real)((double)v * LOGGER_PULSE_LSB_G);
+    }
+    return (int)pulse_n;
+}

@@ -1,0 +1,202 @@
+/* logger.h - the data-logger application: one sample per tick, events out.
+ *
+ * States (logger_t.state), one transition at most per tick:
+ *   ARMED       filtering, waiting: kin.h's onset detector watches the x axis.
+ *   IN_EVENT    from the trigger until the pulse is over: every active axis
+ *               below quiet_g (filtered) for quiet_s.
+ *   POST_EVENT  the tail: the pulse is over but the 50 ms ASI window still
+ *               holds part of it; after post_s (>= the ASI window) without a
+ *               loud sample -> REPORT. A loud sample goes back to IN_EVENT (a
+ *               second hit belongs to the same event).
+ *   REPORT      the figures are frozen into logger_t.report, then the event
+ *               record and the console summary are written a piece per tick
+ *               (samples keep flowing through the filters meanwhile).
+ *   -> ARMED (cfg.rearm) or DONE. An event also closes at max_event_s, and
+ *   whatever is open closes when the source ends (report.end_reason).
+ *
+ * Signal path, per axis: fault check -> causal CFC 180 (cfc.h, SAE J211:
+ * CFC 180 for integration; EN 1317: CFC 180 into the ASI) -> ASI window
+ * (asi.h, all axes) and, x axis only, kinematics with onset detection (kin.h:
+ * trigger, delta-V, crush, peak, rebound). The one CFC 180 output feeds every
+ * figure in the report. Its low-frequency group delay (cfc_delay_s, 1.2 ms at
+ * CFC 180) is subtracted from every reported time, so times refer to the raw
+ * signal's time axis; durations inside the event are unaffected.
+ *
+ * Times: report times are in the recording's time base, t0_s + i / rate
+ * (cfg.t0_s = time of sample 0; 0 on a live logger, the file's t0 in replay),
+ * so for a recording with t = 0 at first contact they read as time after it.
+ *
+ * Faults: a sample whose HAL flags say MISSING or OVERLOAD, or an axis that is
+ * NaN/inf or beyond +-range_g, is replaced by the last good value of that axis
+ * (a hold is the least energy a substitute can inject into the integrals),
+ * counted, and the logger runs on. report.faults counts faulty samples since
+ * logger_init, report.event_faults those inside the event.
+ *
+ * Bounded work: each tick does one sample through the chain (O(1) in every
+ * module) plus at most one REPORT step (one store write of <= 32 bytes or one
+ * field of console text). Nothing loops over a buffer in any tick.
+ *
+ * Event record (binary, version LOGGER_REC_VERSION, little-endian 32-bit
+ * words; one LOGGER_SLOT_BYTES slot per event, slot = (seq - 1) mod slots):
+ *   word 0  magic LOGGER_REC_MAGIC ("CSEV")     word 1  version | words << 16
+ *   word 2  seq                                 word 3  Fletcher-32 of words
+ *                                                       4.. and the pulse
+ *   words 4..LOGGER_REC_WORDS-1: logger_rec_word_t (u32 or IEEE float32)
+ *   then the pulse: pulse_n int16 samples of the CFC 180 x axis in units of
+ *   LOGGER_PULSE_LSB_G, every pulse_decim-th sample from the trigger on.
+ * The pulse is written as it arrives (2 bytes every pulse_decim ticks), the
+ * summary words in the REPORT ticks and the header last, so an interrupted
+ * event leaves no valid header behind.
+ *
+ * Predictions (firmware/predict.h, target issue): see the PREDICT HOOK marks
+ * in logger_t and logger.c; report.pred[] / n_pred carry the results.
+ */
+#ifndef LOGGER_H
+#define LOGGER_H
+
+#include <stdint.h>
+#include "cs_real.h"
+#include "cfc.h"
+#include "asi.h"
+#include "kin.h"
+#include "hal.h"
+#include "predict.h"
+
+enum {
+    LOGGER_ARMED = 0,
+    LOGGER_IN_EVENT,
+    LOGGER_POST_EVENT,
+    LOGGER_REPORT,
+    LOGGER_DONE
+};
+
+/* Why an event closed. */
+enum { LOGGER_END_QUIET = 0, LOGGER_END_MAX_LENGTH = 1, LOGGER_END_SOURCE = 2 };
+
+/* Kinds of fault seen (report.fault_kinds bits). */
+enum {
+    LOGGER_FAULT_MISSING  = 1u << 0,  /* HAL_SAMPLE_MISSING */
+    LOGGER_FAULT_OVERLOAD = 1u << 1,  /* HAL_SAMPLE_OVERLOAD */
+    LOGGER_FAULT_NONFINITE = 1u << 2, /* NaN or inf */
+    LOGGER_FAULT_RANGE    = 1u << 3   /* |a| > range_g */
+};
+
+#define LOGGER_REC_MAGIC   0x56455343u  /* "CSEV" little-endian */
+#define LOGGER_REC_VERSION 1u
+#define LOGGER_SLOT_BYTES  4096u
+#define LOGGER_PULSE_HZ    1000         /* decimated pulse rate (target) */
+#define LOGGER_PULSE_LSB_G 0.01         /* g per pulse count: +-327 g */
+
+typedef struct {
+    cs_real rate_hz;      /* fixed sampling rate */
+    uint8_t axes;         /* 1 (x) or 3 (x, y, z) */
+    cs_real v0_ms;        /* impact speed, m/s; 0 = unknown (no crush) */
+    cs_real range_g;      /* channel full scale: beyond it a sample is faulty */
+    int cfc;              /* filter class for every figure (180) */
+    cs_real quiet_g;      /* pulse over: all axes below this ... */
+    cs_real quiet_s;      /* ... for this long */
+    cs_real post_s;       /* tail after the pulse (>= ASI window) */
+    cs_real max_event_s;  /* longest event */
+    int rearm;            /* after REPORT: 1 = ARMED again, 0 = DONE */
+    double t0_s;          /* time of sample 0 in the report's time base */
+    kin_config_t kin;     /* onset / trigger levels (kin_config_default) */
+} logger_cfg_t;
+
+typedef struct {
+    uint32_t seq;            /* event number, 1 = first since init */
+    int triggered;           /* 0: no event (report of an empty run) */
+    uint32_t samples;        /* samples consumed when the event closed */
+    uint32_t onset_index;    /* sample of first contact (0-based since init) */
+    uint32_t trigger_index;  /* sample at which the trigger fired */
+    uint32_t event_samples;  /* trigger .. close */
+    uint32_t faults;         /* faulty samples since init */
+    uint32_t event_faults;   /* faulty samples inside the event */
+    uint32_t fault_kinds;    /* LOGGER_FAULT_* seen since init */
+    uint8_t end_reason;      /* LOGGER_END_* */
+    uint8_t axes;
+    int crush_known;         /* 0 when v0 is unknown */
+    int separated;           /* 1 when separation from the barrier was seen */
+    int stored;              /* 1 when the event record went to the store */
+    cs_real rate_hz, v0_kmh;
+    cs_real trigger_time_s;  /* detected first contact */
+    cs_real asi;             /* EN 1317-1 ASI (max over the event) */
+    cs_real asi_time_s;      /* start of its 50 ms window */
+    char asi_class[8];       /* "A", "B", "C", "above C" (EN 1317-2) */
+    cs_real delta_v_kmh;     /* velocity change, at separation or close */
+    cs_real max_crush_m;     /* maximum dynamic crush */
+    cs_real t_max_crush_s;   /* its time */
+    cs_real peak_g;          /* peak x acceleration, signed (J211) */
+    cs_real t_peak_s;
+    cs_real rebound_kmh;     /* rebound speed (>= 0: moving away) */
+    cs_real delay_s;         /* filter delay taken off the times */
+    uint32_t pulse_n;        /* pulse samples in the event record */
+    uint32_t pulse_decim;
+    uint8_t n_pred;          /* predictions made (predict.h) */
+    predict_result_t pred[PREDICT_MAX];
+} logger_report_t;
+
+/* Summary words of the event record (after the 4 header words). */
+enum {
+    LREC_SAMPLES = 0, LREC_ONSET, LREC_TRIGGER, LREC_EVENT_SAMPLES, LREC_FAULTS,
+    LREC_EVENT_FAULTS, LREC_FAULT_KINDS, LREC_BITS, /* end_reason | axes<<8 | crush_known<<16 | separated<<17 */
+    LREC_RATE_HZ, LREC_V0_KMH, LREC_TRIGGER_TIME, LREC_ASI, LREC_ASI_TIME,
+    LREC_DELTA_V, LREC_MAX_CRUSH, LREC_T_MAX_CRUSH, LREC_PEAK, LREC_T_PEAK,
+    LREC_REBOUND, LREC_DELAY, LREC_PULSE_N, LREC_PULSE_DECIM, LREC_N_PRED,
+    LREC_PRED, /* PREDICT_MAX x (at_s, max_crush_m, t_max_crush_s, asi) */
+    LREC_SUMMARY_WORDS = LREC_PRED + 4 * PREDICT_MAX
+};
+#define LOGGER_REC_WORDS (4 + LREC_SUMMARY_WORDS)
+#define LOGGER_PULSE_MAX ((LOGGER_SLOT_BYTES - 4u * LOGGER_REC_WORDS) / 2u)
+
+typedef struct {
+    logger_cfg_t cfg;
+    int state;
+    int ended;                   /* the source has ended */
+    uint32_t n;                  /* samples consumed */
+    cfc_coef_t coef;
+    cfc_t filt[CS_AXES];
+    asi_t asi;
+    kin_t kin;
+    /* PREDICT HOOK: predict_t pred;  (state of the on-logger prediction) */
+    cs_real last_good[CS_AXES];
+    cs_real f[CS_AXES];          /* latest filtered sample */
+    cs_real delay_s;
+    uint32_t faults, fault_kinds, event_faults;
+    uint32_t quiet_n, quiet_need, post_n, post_need, max_event_n;
+    uint32_t event_start;        /* sample index of the trigger */
+    uint32_t seq;                /* events so far */
+    uint32_t slot_offset;        /* store offset of this event's slot */
+    int store_ok;
+    uint32_t pulse_n, pulse_decim, pulse_phase;
+    uint32_t fl_a, fl_b;         /* Fletcher-32 running sums */
+    uint32_t step;               /* REPORT progress */
+    uint32_t words[LOGGER_REC_WORDS];
+    char line[160];
+    uint32_t line_n;
+    uint32_t reports;            /* reports completed */
+    logger_report_t report;      /* the latest event's figures */
+} logger_t;
+
+/* Defaults for a source: CFC 180, quiet 1 g for 10 ms, tail 60 ms, event at
+ * most 1 s, rearm, t0 = 0, kin_config_default's levels. */
+void logger_cfg_default(logger_cfg_t *c, const hal_source_t *src);
+
+/* Arm. Returns 0, or -1 for a configuration the core cannot run (rate above
+ * CS_MAX_RATE_HZ or below 10 x CFC, axes not 1 or 3, bad levels). */
+int logger_init(logger_t *lg, const logger_cfg_t *c);
+
+/* One tick: read one sample from the HAL and advance. Returns the state
+ * after the tick; LOGGER_DONE once the source ended and all is written. */
+int logger_tick(logger_t *lg);
+
+/* Name of a state, for consoles and tests. */
+const char *logger_state_name(int state);
+
+/* Decode an event record from its bytes (n >= 4 * LOGGER_REC_WORDS) into
+ * rep; pulse_out (may be NULL) receives up to pulse_cap samples in g.
+ * Returns the pulse samples, or -1 when the magic, version or checksum is
+ * wrong (also when the slot is erased or was interrupted). */
+int logger_rec_decode(const uint8_t *bytes, uint32_t n, logger_report_t *rep,
+                      cs_real *pulse_out, uint32_t pulse_cap);
+
+#endif

@@ -1,0 +1,163 @@
+/* report.c - JSON and text forms of a logger report (see report.h). */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include "report.h"
+
+typedef struct {
+    char *p;
+    size_t n, k;
+    int bad;
+} out_t;
+
+static void put(out_t *o, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+static void put(out_t *o, const char *fmt, ...)
+{
+    if (o->bad) return;
+    va_list ap;
+    va_start(ap, fmt);
+    int w = vsnprintf(o->p + o->k, o->n - o->k, fmt, ap);
+    va_end(ap);
+    if (w < 0 || (size_t)w >= o->n - o->k) o->bad = 1;
+    else o->k += (size_t)w;
+}
+
+/* A JSON number, or null when unknown or not finite. */
+static void num(out_t *o, const char *key, double v, int known)
+{
+    if (known && isfinite(v)) put(o, ",\"%s\":%.9g", key, v);
+    else put(o, ",\"%s\":null", key);
+}
+
+static void jstr(out_t *o, const char *s)
+{
+    put(o, "\"");
+    for (; s && *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\') put(o, "\\%c", c);
+        else if (c < 0x20) put(o, "\\u%04x", c);
+        else put(o, "%c", c);
+    }
+    put(o, "\"");
+}
+
+static const char *end_name(int reason)
+{
+    switch (reason) {
+    case LOGGER_END_QUIET: return "quiet";
+    case LOGGER_END_MAX_LENGTH: return "max length";
+    default: return "end of data";
+    }
+}
+
+static const char *no_v0_note = "impact speed unknown: crush and rebound need v0 (give --v0 KMH)";
+
+int report_json(char *buf, size_t n, const logger_report_t *r, const report_meta_t *m)
+{
+    out_t o = {buf, n, 0, n == 0};
+    int ev = r->triggered, ck = ev && r->crush_known;
+    put(&o, "{\"source\":");
+    jstr(&o, m->source);
+    put(&o, ",\"samples\":%lu,\"rate_hz\":%.9g,\"axes\":%u,\"events\":%lu,\"triggered\":%s",
+        (unsigned long)m->samples, (double)r->rate_hz, (unsigned)r->axes, (unsigned long)m->events,
+        ev ? "true" : "false");
+    num(&o, "trigger_time_s", r->trigger_time_s, ev);
+    num(&o, "asi", r->asi, ev);
+    num(&o, "asi_time_s", r->asi_time_s, ev);
+    put(&o, ",\"asi_class\":");
+    if (ev) jstr(&o, r->asi_class); else put(&o, "null");
+    num(&o, "delta_v_kmh", r->delta_v_kmh, ev);
+    num(&o, "max_crush_m", r->max_crush_m, ck);
+    num(&o, "t_max_crush_s", r->t_max_crush_s, ck);
+    num(&o, "rebound_kmh", r->rebound_kmh, ck && r->separated);
+    put(&o, ",\"separated\":%s", ev && r->separated ? "true" : "false");
+    num(&o, "peak_g", r->peak_g, ev);
+    num(&o, "t_peak_s", r->t_peak_s, ev);
+    num(&o, "v0_kmh", r->v0_kmh, r->v0_kmh > 0);
+    num(&o, "mass_kg", m->mass_kg, m->mass_kg > 0);
+    put(&o, ",\"faults\":%lu,\"event_faults\":%lu", (unsigned long)r->faults, (unsigned long)r->event_faults);
+    put(&o, ",\"end\":");
+    if (ev) jstr(&o, end_name(r->end_reason)); else put(&o, "null");
+    put(&o, ",\"filter\":\"CFC 180 causal\",\"filter_delay_s\":%.9g,\"stored\":%s",
+        (double)r->delay_s, ev && r->stored ? "true" : "false");
+    put(&o, ",\"predictions\":[");
+    for (int i = 0; i < r->n_pred && i < PREDICT_MAX; i++) {
+        const predict_result_t *p = &r->pred[i];
+        put(&o, "%s{\"at_s\":%.9g,\"max_crush_m\":%.9g,\"t_max_crush_s\":%.9g,\"asi\":%.9g}", i ? "," : "",
+            (double)p->at_s, (double)p->max_crush_m, (double)p->t_max_crush_s, (double)p->asi);
+    }
+    put(&o, "]");
+    if (ev && !r->crush_known) {
+        put(&o, ",\"note\":");
+        jstr(&o, no_v0_note);
+    }
+    put(&o, "}\n");
+    return o.bad ? -1 : (int)o.k;
+}
+
+int report_text(char *buf, size_t n, const logger_report_t *r, const report_meta_t *m)
+{
+    out_t o = {buf, n, 0, n == 0};
+    double fs = (double)r->rate_hz;
+    put(&o, "Crash pulse report (logger core, %s, CFC 180 causal filter)\n", CS_REAL_NAME);
+    if (m->source && *m->source) put(&o, "  recording      %s\n", m->source);
+    put(&o, "  samples        %lu at %.0f Hz, %u axis%s, from t = %+.4f s\n", (unsigned long)m->samples, fs,
+        (unsigned)r->axes, r->axes == 1 ? "" : "es", m->t0_s);
+    if (r->v0_kmh > 0) {
+        put(&o, "  impact speed   %.2f km/h", (double)r->v0_kmh);
+        if (m->mass_kg > 0) {
+            double v = (double)r->v0_kmh / 3.6;
+            put(&o, ", test mass %.0f kg, energy %.1f kJ", m->mass_kg, 0.5 * m->mass_kg * v * v / 1000.0);
+        }
+        put(&o, "\n");
+    } else {
+        put(&o, "  impact speed   unknown%s\n", m->mass_kg > 0 ? "" : "");
+    }
+    if (!r->triggered) {
+        put(&o, "\n  No impact detected: the x axis never passed the trigger level.\n");
+        put(&o, "  faults         %lu samples flagged and replaced\n", (unsigned long)r->faults);
+        return o.bad ? -1 : (int)o.k;
+    }
+    put(&o, "\nEvent %lu of %lu: first contact at t = %+.4f s (trigger fired %.1f ms later)\n",
+        (unsigned long)r->seq, (unsigned long)m->events, (double)r->trigger_time_s,
+        1e3 * (double)(r->trigger_index - r->onset_index) / fs);
+    put(&o, "  closed by      %s, %.1f ms after the trigger\n",
+        r->end_reason == LOGGER_END_QUIET ? "quiet signal" :
+        r->end_reason == LOGGER_END_MAX_LENGTH ? "maximum event length" : "end of recording",
+        1e3 * (double)r->event_samples / fs);
+    put(&o, "\nSeverity\n");
+    put(&o, "  ASI            %.3f  class %s (EN 1317-2: A <= 1.0, B <= 1.4, C <= 1.9)\n",
+        (double)r->asi, r->asi_class);
+    put(&o, "                 50 ms window from t = %+.4f s\n", (double)r->asi_time_s);
+    put(&o, "  delta-V        %.2f km/h%s\n", (double)r->delta_v_kmh,
+        r->separated ? " (at separation)" : " (at the end of the event)");
+    if (r->crush_known) {
+        put(&o, "  max crush      %.3f m at t = %+.4f s\n", (double)r->max_crush_m, (double)r->t_max_crush_s);
+        if (r->separated) put(&o, "  rebound        %.2f km/h\n", (double)r->rebound_kmh);
+        else put(&o, "  rebound        not seen (no separation within the event)\n");
+    } else {
+        put(&o, "  max crush      unknown: %s\n", no_v0_note);
+    }
+    put(&o, "  peak           %.1f g at t = %+.4f s (x, CFC 180)\n", (double)r->peak_g, (double)r->t_peak_s);
+    put(&o, "\nData quality\n");
+    put(&o, "  faults         %lu samples flagged and replaced (%lu in the event)\n",
+        (unsigned long)r->faults, (unsigned long)r->event_faults);
+    put(&o, "  event record   %s", r->stored ? "stored" : "NOT stored");
+    if (r->stored)
+        put(&o, ", summary + %lu pulse samples at %.0f Hz", (unsigned long)r->pulse_n,
+            fs / (double)(r->pulse_decim ? r->pulse_decim : 1));
+    put(&o, "\n");
+    put(&o, "  times          on the recording's axis, filter delay %.2f ms removed\n", 1e3 * (double)r->delay_s);
+    for (int i = 0; i < r->n_pred && i < PREDICT_MAX; i++) {
+        const predict_result_t *p = &r->pred[i];
+        if (i == 0) put(&o, "\nPredictions (made during the crash)\n");
+        put(&o, "  at %4.0f ms     crush %.3f m at %+.4f s, ASI %.3f\n", 1e3 * (double)p->at_s,
+            (double)p->max_crush_m, (double)p->t_max_crush_s, (double)p->asi);
+    }
+    return o.bad ? -1 : (int)o.k;
+}

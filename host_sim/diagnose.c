@@ -1,0 +1,205 @@
+/* diagnose.c - the diagnosis pipeline (diagnose.h): base fit, noise,
+ * windows, catalogue refits, choice by BIC on N_eff, the sentence. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "diagnose.h"
+#include "ext.h"
+
+static double rebound_kmh(const double *v, size_t n)
+{
+    double m = 0;
+    for (size_t i = 0; i < n; i++) m = fmin(m, v[i]);
+    return -m * 3.6;
+}
+
+static void compare(metrics_t *out, const diag_pulse_t *p, const diag_sim_t *s)
+{
+    metrics_compare(out, p->a_g, s->a_g, p->v_ms, s->v_ms, p->x_m, s->x_m, p->n);
+}
+
+/* Is time t inside the region where extension e's physics acts? */
+static int in_region(const ext_t *e, const diag_sim_t *s, double t, double t_end)
+{
+    switch (e->region) {
+    case EXT_AFTER_MC: return t >= s->t_mc;
+    case EXT_AFTER_SEP: return s->t_sep < t_end - 0.01 ? t >= s->t_sep : 1;
+    case EXT_CONTACT: return t <= s->t_sep + 0.01;
+    case EXT_AFTER_EVENT: return !isnan(s->t_event) && t >= s->t_event - 0.002;
+    default: return 1;
+    }
+}
+
+static int cmp_cand(const void *a, const void *b)
+{
+    const diag_cand_t *x = a, *y = b;
+    return (x->delta_ic > y->delta_ic) - (x->delta_ic < y->delta_ic);
+}
+
+static void describe(diag_result_t *r, const diag_cand_t *c, char *buf, size_t len)
+{
+    const double *v = c->p_val;
+    if (!strcmp(c->effect, "unloading_hysteresis"))
+        snprintf(buf, len, "elastic-plastic unloading with an unloading stiffness %.1f times the loading one "
+                 "(permanent crush %.1f cm)", v[0], 100 * v[1]);
+    else if (!strcmp(c->effect, "secondary_mass_impact"))
+        snprintf(buf, len, "an engine mass of %.0f kg on %.1f Hz mounts striking the barrier after a %.1f cm gap",
+                 v[1], v[2], 100 * v[0]);
+    else if (!strcmp(c->effect, "sensor_offset"))
+        snprintf(buf, len, "an accelerometer zero shift of %+.2f g from impact on", v[0]);
+    else if (!strcmp(c->effect, "barrier_compliance"))
+        snprintf(buf, len, "a barrier face of %.0f kg on a %.1f Hz support", v[0], v[1]);
+    else if (!strcmp(c->effect, "compartment_compliance"))
+        snprintf(buf, len, "a compartment of %.0f kg joined to the front structure at %.1f Hz", v[0], v[1]);
+    else if (!strcmp(c->effect, "braking_friction"))
+        snprintf(buf, len, "a friction force mu*m*g with mu = %.2f", v[0]);
+    else
+        snprintf(buf, len, "%s", c->effect);
+    (void)r;
+}
+
+static void sentence(diag_result_t *r, const diag_pulse_t *p)
+{
+    char where[384] = "", what[256];
+    size_t o = 0;
+    if (r->n_win > 0) {
+        o += (size_t)snprintf(where + o, sizeof where - o, "the residual is concentrated at ");
+        for (int i = 0; i < r->n_win && i < 3 && o < sizeof where; i++)
+            o += (size_t)snprintf(where + o, sizeof where - o, "%s%.0f-%.0f ms, %s, and shows most in %s",
+                                  i ? "; at " : "", 1e3 * r->win[i].t_start_s, 1e3 * r->win[i].t_end_s,
+                                  diag_phase_name(r->win[i].phase), diag_quantity_name(r->win[i].quantity));
+    } else {
+        snprintf(where, sizeof where, "no window of the residual exceeds the noise");
+    }
+    if (r->best >= 0) {
+        const diag_cand_t *c = &r->cand[r->best];
+        describe(r, c, what, sizeof what);
+        int n = snprintf(r->explanation, sizeof r->explanation,
+                         "%s; %s explains it: rebound %.1f -> %.1f km/h, RMSE of acceleration %.2f g -> %.2f g "
+                         "(delta BIC %.1f on N_eff %.0f)",
+                         where, what, r->rebound_before_kmh, r->rebound_after_kmh, r->before.rmse_accel_g,
+                         r->after.rmse_accel_g, c->delta_ic, r->n_eff);
+        if (!r->complete && n > 0 && (size_t)n < sizeof r->explanation)
+            snprintf(r->explanation + n, sizeof r->explanation - (size_t)n,
+                     "; it explains %.0f%% of the residual above the noise (%.2f g): incomplete",
+                     100 * r->excess_explained, r->sigma_g);
+    } else if (!strcmp(r->finding, "none")) {
+        snprintf(r->explanation, sizeof r->explanation,
+                 "the base model explains the record to within its noise: residual %.2f g rms against noise "
+                 "%.2f g; %s", r->rmse_base_g, r->sigma_g, where);
+    } else {
+        snprintf(r->explanation, sizeof r->explanation,
+                 "%s; the residual (%.2f g rms) exceeds the noise (%.2f g) but no catalogue extension explains "
+                 "it (best delta BIC %.1f)", where, r->rmse_base_g, r->sigma_g,
+                 r->n_cand ? r->cand[0].delta_ic : 0.0);
+    }
+    (void)p;
+}
+
+int diagnose(const diag_pulse_t *p, diag_result_t *r)
+{
+    memset(r, 0, sizeof *r);
+    r->best = -1;
+    if (diag_sim_alloc(&r->sim_base, p->n) || diag_sim_alloc(&r->sim_aug, p->n)) goto fail;
+    if (diag_fit_base(&r->base, p) || diag_simulate(&r->base, p, &r->sim_base)) goto fail;
+
+    size_t n = p->n;
+    double *ra = malloc(n * sizeof *ra), *rv = malloc(n * sizeof *rv), *rx = malloc(n * sizeof *rx);
+    double *ra2 = malloc(n * sizeof *ra2);
+    if (!ra || !rv || !rx || !ra2) { free(ra); free(rv); free(rx); free(ra2); goto fail; }
+    double ssr0 = 0, peak = 0, dmax = 0;
+    for (size_t i = 0; i < n; i++) {
+        ra[i] = r->sim_base.a_g[i] - p->a_g[i];
+        rv[i] = r->sim_base.v_ms[i] - p->v_ms[i];
+        rx[i] = r->sim_base.x_m[i] - p->x_m[i];
+        ssr0 += ra[i] * ra[i];
+        peak = fmax(peak, fabs(p->a_g[i]));
+        dmax = fmax(dmax, p->x_m[i]);
+    }
+    r->n_eff = (double)n * p->neff_ratio;
+    r->rmse_base_g = sqrt(ssr0 / (double)n);
+    r->sigma_pre_g = p->sigma_pre_g;
+    r->sigma_hf_g = diag_rms_above(ra, n, 1 / p->dt_s, DIAG_SPLIT_HZ);
+    r->sigma_g = fmax(r->sigma_pre_g, r->sigma_hf_g);
+    r->t_mc = r->sim_base.t_mc;
+    r->t_sep = r->sim_base.t_sep;
+    double scale[3] = {fmax(peak, 1e-9), p->v0_ms, fmax(dmax, 1e-9)};
+    r->n_win = diag_windows(ra, rv, rx, n, p->dt_s, r->sigma_g, r->t_mc, r->t_sep, scale, r->win, DIAG_MAX_WIN);
+
+    int k0 = diag_n_free(r->base.kind);
+    double ic0 = diag_ic(ssr0, n, r->n_eff, k0), t_end = (double)n * p->dt_s;
+    diag_sim_t s;
+    if (diag_sim_alloc(&s, n)) { free(ra); free(rv); free(rx); free(ra2); diag_sim_free(&s); goto fail; }
+    for (int i = 0; ext_at(i) && r->n_cand < DIAG_MAX_CAND; i++) {
+        const ext_t *e = ext_at(i);
+        if (e->needs_occupant) continue;
+        diag_cand_t *c = &r->cand[r->n_cand];
+        memset(c, 0, sizeof *c);
+        c->effect = e->kind->name;
+        if (diag_fit_ext(&c->model, e->kind, &r->base, p) || diag_simulate(&c->model, p, &s)) continue;
+        r->n_cand++;
+        double ssr = 0, gain = 0, gain_in = 0, len_in = 0;
+        for (size_t j = 0; j < n; j++) {
+            ra2[j] = s.a_g[j] - p->a_g[j];
+            ssr += ra2[j] * ra2[j];
+            double g = ra[j] * ra[j] - ra2[j] * ra2[j];
+            int in = in_region(e, &s, (double)j * p->dt_s, t_end);
+            gain += g;
+            if (in) { gain_in += g; len_in += 1; }
+        }
+        c->ssr = ssr;
+        c->rmse_g = sqrt(ssr / (double)n);
+        c->delta_ic = diag_ic(ssr, n, r->n_eff, diag_n_free(e->kind)) - ic0;
+        c->gain_in_region = gain > 0 ? gain_in / gain : 0;
+        int np = e->kind->n_params - EXT_N_BASE;
+        for (int j = 0; j < np && c->n_p < DIAG_MAX_EXT_P; j++) {
+            c->p_name[c->n_p] = e->kind->params[EXT_N_BASE + j].name;
+            c->p_val[c->n_p++] = c->model.p[EXT_N_BASE + j];
+        }
+        c->n_p += ext_derived(e, c->model.p, s.dmax_m, c->p_name + c->n_p, c->p_val + c->n_p,
+                              DIAG_MAX_EXT_P - c->n_p);
+        c->valid = 1;
+        if (e->event && isnan(s.t_event)) { c->valid = 0; c->why_not = "its event never happens"; }
+        else if (gain <= 0) { c->valid = 0; c->why_not = "no improvement"; }
+        else if (c->gain_in_region < fmax(0.25, len_in / (double)n) - 1e-12) {
+            c->valid = 0;
+            c->why_not = "the improvement lies outside where its physics acts";
+        }
+    }
+    diag_sim_free(&s);
+    free(ra); free(rv); free(rx); free(ra2);
+    qsort(r->cand, (size_t)r->n_cand, sizeof r->cand[0], cmp_cand);
+
+    for (int i = 0; i < r->n_cand; i++)
+        if (r->cand[i].valid && r->cand[i].delta_ic < DIAG_DELTA_IC) { r->best = i; break; }
+    compare(&r->before, p, &r->sim_base);
+    r->rebound_before_kmh = rebound_kmh(r->sim_base.v_ms, n);
+    if (r->best >= 0) {
+        const diag_cand_t *c = &r->cand[r->best];
+        r->finding = c->effect;
+        r->augmented = c->model;
+        diag_simulate(&r->augmented, p, &r->sim_aug);
+        double excess = ssr0 - (double)n * r->sigma_g * r->sigma_g;
+        r->excess_explained = excess > 0 ? fmin(1, (ssr0 - c->ssr) / excess) : 1;
+        r->complete = c->rmse_g <= DIAG_NOISE_FACTOR * r->sigma_g;
+    } else {
+        r->augmented = r->base;
+        diag_simulate(&r->augmented, p, &r->sim_aug);
+        r->complete = r->rmse_base_g <= DIAG_NOISE_FACTOR * r->sigma_g;
+        r->finding = r->complete ? "none" : "unexplained";
+    }
+    compare(&r->after, p, &r->sim_aug);
+    r->rebound_after_kmh = rebound_kmh(r->sim_aug.v_ms, n);
+    sentence(r, p);
+    return 0;
+fail:
+    diag_result_free(r);
+    return -1;
+}
+
+void diag_result_free(diag_result_t *r)
+{
+    diag_sim_free(&r->sim_base);
+    diag_sim_free(&r->sim_aug);
+}

@@ -1,0 +1,166 @@
+/* diagnose.h - find the physics a fitted crash model left out (issue 5).
+ *
+ * Pipeline (diagnose.c):
+ *   1. prepare the pulse: SAE J211 CFC 60 (phaseless), pre-impact mean
+ *      removed, velocity and crush integrated from v0;
+ *   2. fit the base model (pwlpm: one mass into a rigid barrier);
+ *   3. estimate the noise: the filtered pre-impact segment and the residual
+ *      above DIAG_SPLIT_HZ (what no lumped model of a crash pulse resolves);
+ *      N_eff = N * sum(h^2) / (sum h)^2 for the filter's impulse response h
+ *      (filtered white noise is correlated over the filter's memory);
+ *   4. locate windows where the smoothed residual exceeds the noise, name
+ *      each window's crash phase and the quantity it shows most in;
+ *   5. refit every catalogue extension (host_sim/ext_*.c) with the base
+ *      parameters free and score it by BIC on N_eff; a candidate counts only
+ *      when its parameters leave the "no effect" end of their range and most
+ *      of its improvement lies where its physics acts.
+ * Pure helpers (stats, windows) are separate so they can be tested against
+ * hand-derived values.
+ */
+#ifndef DIAGNOSE_H
+#define DIAGNOSE_H
+
+#include <stddef.h>
+#include "metrics.h"
+#include "model.h"
+#include "record.h"
+
+#define DIAG_CFC 60
+#define DIAG_SPLIT_HZ 40.0       /* residual above this is noise to a lumped model */
+#define DIAG_DELTA_IC (-6.0)     /* "strong" evidence on the BIC scale (Kass-Raftery) */
+#define DIAG_NOISE_FACTOR 1.5    /* residual rms within this many sigma = noise */
+#define DIAG_MAX_WIN 16
+#define DIAG_MAX_CAND 12
+#define DIAG_MAX_EXT_P 4
+
+/* ---- statistics (diagnose_stats.c) -------------------------------------- */
+
+/* sum(h^2) / (sum h)^2 of an impulse response: the share of samples that are
+ * independent after the filter (1/w for a w-point moving average). */
+double diag_neff_ratio(const double *h, size_t n);
+
+/* N_eff per sample of white noise through the phaseless CFC filter. */
+double diag_neff_ratio_cfc(double fs_hz, int cfc);
+
+/* BIC on the effective sample count: n_eff * ln(ssr / n) + k * ln(n_eff). */
+double diag_ic(double ssr, size_t n, double n_eff, int k);
+
+/* Centered moving average of width w samples (odd; shrinks at the ends). */
+void diag_smooth(const double *x, size_t n, size_t w, double *out);
+
+/* Rms of x minus its moving average over one period of f_hz: the part of a
+ * residual above f_hz. */
+double diag_rms_above(const double *x, size_t n, double fs_hz, double f_hz);
+
+/* Standard deviation of x[0..n). */
+double diag_std(const double *x, size_t n);
+
+/* ---- mismatch windows (diagnose_window.c) ------------------------------- */
+
+enum { PH_LOADING, PH_MAX_CRUSH, PH_UNLOADING, PH_SEPARATED };
+enum { Q_ACCEL, Q_VEL, Q_DISP };
+
+typedef struct {
+    double t_start_s, t_end_s;
+    int phase;      /* PH_* */
+    int quantity;   /* Q_* */
+} diag_window_t;
+
+const char *diag_phase_name(int phase);
+const char *diag_quantity_name(int q);
+
+/* Phase at time t for maximum crush at t_mc and separation at t_sep. */
+int diag_phase_at(double t, double t_mc, double t_sep);
+
+/* Windows (at most max) where the residual ra (g), smoothed over 5 ms,
+ * exceeds 2.5 sigma_g for at least 3 ms (gaps under 3 ms merged). rv (m/s)
+ * and rx (m) are the velocity and crush residuals; a window's quantity is the
+ * one with the largest residual relative to its scale (peak g, v0, crush).
+ * Returns the count. */
+int diag_windows(const double *ra, const double *rv, const double *rx, size_t n, double dt_s,
+                 double sigma_g, double t_mc, double t_sep, const double scale[3],
+                 diag_window_t *w, int max);
+
+/* ---- the pulse and model fitting (diagnose_fit.c) ----------------------- */
+
+typedef struct {
+    size_t n;               /* samples from impact (t_i = i * dt_s) */
+    double dt_s;
+    double *a_g;            /* CFC 60, pre-impact mean removed */
+    double *v_ms, *x_m;     /* integrated from v0 */
+    size_t npre;            /* pre-impact samples before the pulse (filter pad for the model) */
+    double mass_kg, v0_ms;
+    double sigma_pre_g;     /* filtered pre-impact std (0 when too short) */
+    double neff_ratio;
+} diag_pulse_t;
+
+/* Prepare the pulse from channel 0 of r. Returns 0 or -1 with err. */
+int diag_pulse_make(diag_pulse_t *p, const record_t *r, double mass_kg, double v0_kmh, char *err, size_t errlen);
+void diag_pulse_free(diag_pulse_t *p);
+
+/* What a model predicts on the pulse's grid. */
+typedef struct {
+    double *a_g, *v_ms, *x_m;   /* sensor mass: CFC-filtered acceleration, velocity, crush */
+    double t_mc, t_sep;         /* time of maximum crush, of separation (end if none) */
+    double dmax_m;              /* maximum crush */
+    double t_event;             /* effect-specific onset (ext_t.event), NAN if none */
+} diag_sim_t;
+
+int diag_sim_alloc(diag_sim_t *s, size_t n);
+void diag_sim_free(diag_sim_t *s);
+
+/* Simulate model m over the pulse (filtered like the record). 0 or -1. */
+int diag_simulate(const model_t *m, const diag_pulse_t *p, diag_sim_t *s);
+
+/* Sum of squared acceleration residuals (g^2) of m over the pulse. */
+double diag_ssr(const model_t *m, const diag_pulse_t *p, diag_sim_t *scratch);
+
+/* Fit the base pwlpm to the pulse: equation-error NNLS starts on a knot
+ * grid, then Levenberg-Marquardt. Fills m. Returns 0 or -1. */
+int diag_fit_base(model_t *m, const diag_pulse_t *p);
+
+/* Fit kind k (an extension) starting from the base fit, with every free
+ * parameter free, from the extension's own starting values. 0 or -1. */
+int diag_fit_ext(model_t *m, const model_kind_t *k, const model_t *base, const diag_pulse_t *p);
+
+/* Number of fitted (non-input) parameters. */
+int diag_n_free(const model_kind_t *k);
+
+/* ---- the diagnosis (diagnose.c) ----------------------------------------- */
+
+typedef struct {
+    const char *effect;
+    double delta_ic;
+    int valid;                         /* passed the range and location checks */
+    const char *why_not;               /* reason when not valid */
+    int n_p;
+    const char *p_name[DIAG_MAX_EXT_P];
+    double p_val[DIAG_MAX_EXT_P];
+    double ssr, rmse_g;
+    double gain_in_region;             /* share of the SSR drop where the physics acts */
+    model_t model;
+} diag_cand_t;
+
+typedef struct {
+    const char *finding;               /* catalogue id, "none" or "unexplained" */
+    int complete;
+    char explanation[1024];
+    int n_win;
+    diag_window_t win[DIAG_MAX_WIN];
+    int n_cand;
+    diag_cand_t cand[DIAG_MAX_CAND];   /* best first */
+    int best;                          /* index into cand of the finding, -1 */
+    model_t base, augmented;           /* augmented = base when none */
+    metrics_t before, after;
+    double sigma_g, sigma_pre_g, sigma_hf_g, n_eff, rmse_base_g;
+    double excess_explained;           /* share of the excess over noise */
+    double rebound_before_kmh, rebound_after_kmh;
+    double t_mc, t_sep;
+    diag_sim_t sim_base, sim_aug;      /* kept for the report */
+} diag_result_t;
+
+/* Diagnose pulse p. Returns 0, or -1 when even the base fit fails. */
+int diagnose(const diag_pulse_t *p, diag_result_t *res);
+void diag_result_free(diag_result_t *res);
+
+#endif

@@ -1,0 +1,372 @@
+/* diagnose_fit.c - the diagnosis's pulse, its simulation of a model on the
+ * record's grid (integrated by the firmware core, then CFC-filtered like the
+ * record), and least-squares fits of the base model and the extensions.
+ *
+ * Fits minimise the acceleration residual (g) over the pulse with the
+ * bounded Levenberg-Marquardt of opt.h on log-scaled stiffness and damping.
+ * Knot boxes do not overlap (x1 in 5-45% of cm, x2 in 50-95%; likewise the
+ * rate knots over v0), so every point in the box builds a valid model. The
+ * base fit starts from the equation-error NNLS of REFERENCE.md section 6:
+ * with x and v integrated from the record, -m a = k(x) x + c(v) v is linear
+ * in the eight knot values; solved over a grid of knot positions.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "diagnose.h"
+#include "ext.h"
+#include "j211.h"
+#include "nnls.h"
+#include "opt.h"
+#include <stdio.h>
+
+#define G0 CS_G
+#define MAX_H_S 2e-5       /* integrator sub-step (stiff engine and barrier contacts) */
+#define MODEL_PAD_S 0.01   /* at-rest samples before impact, for the model's filter */
+#define MAX_PULSE_S 0.25
+
+int diag_pulse_make(diag_pulse_t *p, const record_t *r, double mass_kg, double v0_kmh, char *err, size_t errlen)
+{
+    memset(p, 0, sizeof *p);
+    if (!(mass_kg > 0) || !(v0_kmh > 0)) {
+        snprintf(err, errlen, "%s: mass and impact speed unknown (give --mass KG and --v0 KMH)", r->name);
+        return -1;
+    }
+    double fs = 1 / r->dt_s;
+    size_t i0 = record_index(r, 0);
+    if (r->n < i0 + 200) {
+        snprintf(err, errlen, "%s: too few samples after impact (%zu)", r->name, r->n - i0);
+        return -1;
+    }
+    double *y = malloc(r->n * sizeof *y);
+    if (!y) { snprintf(err, errlen, "out of memory"); return -1; }
+    if (j211_filter(y, r->ch[REC_AX], r->n, fs, DIAG_CFC, J211_SAE)) {
+        free(y);
+        snprintf(err, errlen, "%s: sampling rate %.0f Hz too low for CFC %d", r->name, fs, DIAG_CFC);
+        return -1;
+    }
+    /* pre-impact: mean of the raw samples, noise of the filtered ones away
+     * from both ends (the phaseless filter smears the impact backward) */
+    size_t guard = (size_t)lround(0.003 * fs), a = guard, b = i0 > guard ? i0 - guard : 0;
+    double mean = 0;
+    if (i0 >= 20) {
+        for (size_t i = 0; i + guard / 3 < i0; i++) mean += r->ch[REC_AX][i];
+        mean /= (double)(i0 - guard / 3);
+        if (b > a + 30) p->sigma_pre_g = diag_std(y + a, b - a);
+    }
+    size_t n = r->n - i0, nmax = (size_t)lround(MAX_PULSE_S * fs);
+    if (n > nmax) n = nmax;
+    p->n = n;
+    p->dt_s = r->dt_s;
+    p->npre = i0;
+    p->mass_kg = mass_kg;
+    p->v0_ms = v0_kmh / 3.6;
+    p->a_g = malloc(n * sizeof *p->a_g);
+    p->v_ms = malloc(n * sizeof *p->v_ms);
+    p->x_m = malloc(n * sizeof *p->x_m);
+    if (!p->a_g || !p->v_ms || !p->x_m) { free(y); diag_pulse_free(p); snprintf(err, errlen, "out of memory"); return -1; }
+    for (size_t i = 0; i < n; i++) p->a_g[i] = y[i0 + i] - mean;
+    free(y);
+    p->v_ms[0] = p->v0_ms;
+    p->x_m[0] = 0;
+    for (size_t i = 1; i < n; i++) {
+        p->v_ms[i] = p->v_ms[i - 1] + 0.5 * (p->a_g[i - 1] + p->a_g[i]) * G0 * p->dt_s;
+        p->x_m[i] = p->x_m[i - 1] + 0.5 * (p->v_ms[i - 1] + p->v_ms[i]) * p->dt_s;
+    }
+    p->neff_ratio = diag_neff_ratio_cfc(fs, DIAG_CFC);
+    return 0;
+}
+
+void diag_pulse_free(diag_pulse_t *p)
+{
+    free(p->a_g); free(p->v_ms); free(p->x_m);
+    p->a_g = p->v_ms = p->x_m = NULL;
+}
+
+int diag_sim_alloc(diag_sim_t *s, size_t n)
+{
+    size_t pad = n + (size_t)4096;
+    s->a_g = calloc(pad, sizeof *s->a_g);
+    s->v_ms = calloc(n, sizeof *s->v_ms);
+    s->x_m = calloc(n, sizeof *s->x_m);
+    return s->a_g && s->v_ms && s->x_m ? 0 : -1;
+}
+
+void diag_sim_free(diag_sim_t *s)
+{
+    free(s->a_g); free(s->v_ms); free(s->x_m);
+    s->a_g = s->v_ms = s->x_m = NULL;
+}
+
+static const ext_t *ext_of(const model_kind_t *k)
+{
+    for (int i = 0; ext_at(i); i++)
+        if (ext_at(i)->kind == k) return ext_at(i);
+    return NULL;
+}
+
+int diag_simulate(const model_t *m, const diag_pulse_t *p, diag_sim_t *s)
+{
+    model_sys_t sys;
+    char err[128];
+    if (model_build(m, &sys, err, sizeof err)) return -1;
+    const ext_t *e = ext_of(m->kind);
+    size_t pad = (size_t)lround(MODEL_PAD_S / p->dt_s);
+    if (pad > 4000) pad = 4000;
+    int sub = (int)ceil(p->dt_s / MAX_H_S);
+    cs_real v0[LPM_MAX_MASS];
+    for (int i = 0; i < LPM_MAX_MASS; i++) v0[i] = (cs_real)sys.v0_ms[i];
+    lpm_state_t st;
+    lpm_init(&st, &sys.lpm, v0);
+    const lpm_elem_t *c = &sys.lpm.elem[0];
+    double dmax = -1;
+    s->t_mc = 0;
+    s->t_sep = (double)p->n * p->dt_s;
+    s->t_event = NAN;
+    int sep_found = 0;
+    double *a = s->a_g;
+    for (size_t i = 0; i < pad; i++) a[i] = 0;
+    for (size_t i = 0; i < p->n; i++) {
+        int k = sys.sensor;
+        a[pad + i] = st.acc[k] / G0 + sys.offset_g;
+        s->v_ms[i] = st.v[k];
+        s->x_m[i] = st.x[k];
+        double d = st.x[c->a] - (c->b == LPM_GROUND ? 0 : st.x[c->b]);
+        if (d > dmax) { dmax = d; s->t_mc = (double)i * p->dt_s; }
+        else if (!sep_found && i > 0 && st.force[0] <= 0 && d < dmax) {
+            sep_found = 1;
+            s->t_sep = (double)i * p->dt_s;
+        }
+        if (e && e->event && isnan(s->t_event)) {
+            double x[LPM_MAX_MASS];
+            for (int j = 0; j < LPM_MAX_MASS; j++) x[j] = st.x[j];
+            if (e->event(&sys, x)) s->t_event = (double)i * p->dt_s;
+        }
+        lpm_step(&st, &sys.lpm, (cs_real)p->dt_s, sub);
+    }
+    s->dmax_m = dmax;
+    if (j211_filter(a, a, pad + p->n, 1 / p->dt_s, DIAG_CFC, J211_SAE)) return -1;
+    memmove(a, a + pad, p->n * sizeof *a);
+    for (size_t i = 0; i < p->n; i++)
+        if (!isfinite(a[i])) return -1;
+    return 0;
+}
+
+double diag_ssr(const model_t *m, const diag_pulse_t *p, diag_sim_t *s)
+{
+    if (diag_simulate(m, p, s)) return INFINITY;
+    double r = 0;
+    for (size_t i = 0; i < p->n; i++) r += (s->a_g[i] - p->a_g[i]) * (s->a_g[i] - p->a_g[i]);
+    return r;
+}
+
+int diag_n_free(const model_kind_t *k)
+{
+    int n = 0;
+    for (int i = 0; i < k->n_params; i++) n += !(k->params[i].flags & MP_INPUT);
+    return n;
+}
+
+/* ---- least squares over the free parameters ------------------------------ */
+
+typedef struct {
+    model_t m;
+    const diag_pulse_t *p;
+    diag_sim_t s;
+    int idx[OPT_MAX_N], logp[OPT_MAX_N], n;
+} lsq_t;
+
+static void to_model(lsq_t *q, const double *x)
+{
+    for (int j = 0; j < q->n; j++) q->m.p[q->idx[j]] = q->logp[j] ? exp(x[j]) : x[j];
+}
+
+static int resid(const double *x, double *r, void *ctx)
+{
+    lsq_t *q = ctx;
+    to_model(q, x);
+    if (diag_simulate(&q->m, q->p, &q->s)) return -1;
+    for (size_t i = 0; i < q->p->n; i++) r[i] = q->s.a_g[i] - q->p->a_g[i];
+    return 0;
+}
+
+/* The objective as a sum of squares (opt_check wants one even for lm). */
+static double sumsq_fn(const double *x, double bound, void *ctx)
+{
+    lsq_t *q = ctx;
+    (void)bound;
+    to_model(q, x);
+    return diag_ssr(&q->m, q->p, &q->s);
+}
+
+/* Bounds of parameter i of the model for this pulse (knot boxes apart). */
+static void bounds(const model_t *m, const diag_pulse_t *p, int i, double *lo, double *hi)
+{
+    const model_param_t *q = &m->kind->params[i];
+    double cm = m->p[8], v0 = p->v0_ms;
+    *lo = q->lo;
+    *hi = q->hi;
+    if (i == 6) { *lo = 0.05 * cm; *hi = 0.45 * cm; }
+    if (i == 7) { *lo = 0.50 * cm; *hi = 0.95 * cm; }
+    if (i == 13) { *lo = 0.05 * v0; *hi = 0.45 * v0; }
+    if (i == 14) { *lo = 0.50 * v0; *hi = 0.95 * v0; }
+    if (!strcmp(q->name, "compartment_mass_kg")) *hi = fmin(*hi, 0.95 * m->p[0]);
+    if (!strcmp(q->name, "engine_mass_kg")) *hi = fmin(*hi, 0.3 * m->p[0]);
+}
+
+/* LM from m (in place); returns the SSR reached. */
+static double lsq(model_t *m, const diag_pulse_t *p, long budget)
+{
+    lsq_t q;
+    memset(&q, 0, sizeof q);
+    q.m = *m;
+    q.p = p;
+    if (diag_sim_alloc(&q.s, p->n)) { diag_sim_free(&q.s); return INFINITY; }
+    double lo[OPT_MAX_N], hi[OPT_MAX_N], x0[OPT_MAX_N];
+    for (int i = 0; i < m->kind->n_params && q.n < OPT_MAX_N; i++) {
+        if (m->kind->params[i].flags & MP_INPUT) continue;
+        int j = q.n++;
+        q.idx[j] = i;
+        q.logp[j] = (m->kind->params[i].flags & MP_LOG) != 0;
+        bounds(m, p, i, &lo[j], &hi[j]);
+        double v = fmin(fmax(m->p[i], lo[j]), hi[j]);
+        if (q.logp[j]) { lo[j] = log(lo[j]); hi[j] = log(hi[j]); v = log(v); }
+        x0[j] = v;
+    }
+    opt_problem_t pr;
+    memset(&pr, 0, sizeof pr);
+    pr.n = q.n;
+    pr.lo = lo;
+    pr.hi = hi;
+    pr.f = sumsq_fn;
+    pr.resid = resid;
+    pr.m = (int)p->n;
+    pr.ctx = &q;
+    pr.seeds = x0;
+    pr.n_seeds = 1;
+    pr.max_evals = budget;
+    pr.ftol = 1e-6;
+    opt_result_t res;
+    double f = INFINITY;
+    if (opt_lm(&pr, &res) == 0 && isfinite(res.f)) {
+        to_model(&q, res.x);
+        *m = q.m;
+        f = res.f;
+    }
+    diag_sim_free(&q.s);
+    return f;
+}
+
+/* Hat-function weights of a 4-knot curve at u (ends held). */
+static void hats(const double *at, double u, double *w)
+{
+    w[0] = w[1] = w[2] = w[3] = 0;
+    if (u <= at[0]) { w[0] = 1; return; }
+    for (int i = 1; i < 4; i++)
+        if (u <= at[i]) {
+            double f = (u - at[i - 1]) / (at[i] - at[i - 1]);
+            w[i - 1] = 1 - f;
+            w[i] = f;
+            return;
+        }
+    w[3] = 1;
+}
+
+/* Equation error -m a = k(x) x + c(v) v over the contact, for knots xk, vk;
+ * returns the residual norm, fills the eight knot values. */
+static double eq_error(const diag_pulse_t *p, const double *xk, const double *vk, double *kc)
+{
+    double G[64] = {0}, h[8] = {0}, row[8], wk[4], wc[4], cost = 0;
+    for (size_t i = 0; i < p->n; i++) {
+        double x = p->x_m[i], v = p->v_ms[i], f = -p->mass_kg * p->a_g[i] * G0;
+        if (x <= 0 || f <= 0) continue;
+        if (v < 0 && i > 0 && p->v_ms[i - 1] < 0 && f < 0.02 * p->mass_kg * G0) break;
+        hats(xk, x, wk);
+        hats(vk, v, wc);
+        for (int j = 0; j < 4; j++) { row[j] = wk[j] * x; row[4 + j] = wc[j] * v; }
+        for (int a = 0; a < 8; a++) {
+            h[a] += row[a] * f;
+            for (int b = 0; b < 8; b++) G[a * 8 + b] += row[a] * row[b];
+        }
+        cost += f * f;
+    }
+    if (nnls_gram(G, h, 8, kc) < 0) return INFINITY;
+    /* |Ax - b|^2 = x'Gx - 2x'h + b'b */
+    double q = cost;
+    for (int a = 0; a < 8; a++) {
+        q -= 2 * kc[a] * h[a];
+        for (int b = 0; b < 8; b++) q += kc[a] * G[a * 8 + b] * kc[b];
+    }
+    return q;
+}
+
+int diag_fit_base(model_t *m, const diag_pulse_t *p)
+{
+    memset(m, 0, sizeof *m);
+    m->kind = model_kind("pwlpm");
+    if (!m->kind) return -1;
+    double cm = 0;
+    for (size_t i = 0; i < p->n; i++) cm = fmax(cm, p->x_m[i]);
+    if (!(cm > 0.01)) return -1;
+    cm *= 1.02;
+    double v0 = p->v0_ms;
+    m->p[0] = p->mass_kg;
+    m->p[1] = v0 * 3.6;
+    m->p[8] = cm;
+    m->p[15] = v0 * 3.6;
+    m->p[16] = 0;
+    /* equation-error starts over a knot grid; keep the best three */
+    static const double fx1[] = {0.15, 0.3, 0.42}, fx2[] = {0.55, 0.7, 0.85}, fv1[] = {0.2, 0.4}, fv2[] = {0.6, 0.85};
+    double best[3] = {INFINITY, INFINITY, INFINITY};
+    model_t cand[3];
+    for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++)
+            for (int c = 0; c < 2; c++)
+                for (int d = 0; d < 2; d++) {
+                    double xk[4] = {0, fx1[a] * cm, fx2[b] * cm, cm}, vk[4] = {0, fv1[c] * v0, fv2[d] * v0, v0}, kc[8];
+                    double e = eq_error(p, xk, vk, kc);
+                    if (!isfinite(e)) continue;
+                    model_t t = *m;
+                    for (int j = 0; j < 4; j++) {
+                        t.p[2 + j] = fmax(kc[j], 1e3);
+                        t.p[9 + j] = fmax(kc[4 + j], 10);
+                    }
+                    t.p[6] = xk[1]; t.p[7] = xk[2]; t.p[13] = vk[1]; t.p[14] = vk[2];
+                    for (int s = 0; s < 3; s++)
+                        if (e < best[s]) {
+                            for (int u = 2; u > s; u--) { best[u] = best[u - 1]; cand[u] = cand[u - 1]; }
+                            best[s] = e;
+                            cand[s] = t;
+                            break;
+                        }
+                }
+    double f = INFINITY;
+    for (int s = 0; s < 3; s++) {
+        if (!isfinite(best[s])) continue;
+        double g = lsq(&cand[s], p, 1500);
+        if (g < f) { f = g; *m = cand[s]; }
+    }
+    return isfinite(f) ? 0 : -1;
+}
+
+int diag_fit_ext(model_t *m, const model_kind_t *k, const model_t *base, const diag_pulse_t *p)
+{
+    const ext_t *e = ext_of(k);
+    if (!e) return -1;
+    diag_sim_t s;
+    if (diag_sim_alloc(&s, p->n)) { diag_sim_free(&s); return -1; }
+    double dmax = diag_simulate(base, p, &s) ? base->p[8] : s.dmax_m;
+    diag_sim_free(&s);
+    double f = INFINITY;
+    int ns = e->start(0, p->mass_kg, dmax, (double[DIAG_MAX_EXT_P]){0});
+    for (int i = 0; i < ns; i++) {
+        model_t t;
+        memset(&t, 0, sizeof t);
+        t.kind = k;
+        for (int j = 0; j < EXT_N_BASE; j++) t.p[j] = base->p[j];
+        e->start(i, p->mass_kg, dmax, t.p + EXT_N_BASE);
+        double g = lsq(&t, p, 1200);
+        if (g < f) { f = g; *m = t; }
+    }
+    return isfinite(f) ? 0 : -1;
+}

@@ -1,0 +1,61 @@
+/* diagnose_stats.c - effective sample count, information criterion, noise. */
+#include <math.h>
+#include <stdlib.h>
+#include "diagnose.h"
+#include "j211.h"
+
+double diag_neff_ratio(const double *h, size_t n)
+{
+    double s = 0, s2 = 0;
+    for (size_t i = 0; i < n; i++) { s += h[i]; s2 += h[i] * h[i]; }
+    return s != 0 ? s2 / (s * s) : 1;
+}
+
+double diag_neff_ratio_cfc(double fs_hz, int cfc)
+{
+    /* impulse response of the phaseless filter, far from both ends */
+    size_t n = (size_t)(0.2 * fs_hz) | 1;
+    double *x = calloc(n, sizeof *x);
+    if (!x) return 1;
+    x[n / 2] = 1;
+    double r = j211_filter(x, x, n, fs_hz, cfc, J211_SAE) ? 1 : diag_neff_ratio(x, n);
+    free(x);
+    return r > 1 ? 1 : r;
+}
+
+double diag_ic(double ssr, size_t n, double n_eff, int k)
+{
+    return n_eff * log(ssr / (double)n) + (double)k * log(n_eff);
+}
+
+void diag_smooth(const double *x, size_t n, size_t w, double *out)
+{
+    size_t h = w / 2;
+    for (size_t i = 0; i < n; i++) {
+        size_t a = i >= h ? i - h : 0, b = i + h < n ? i + h : n - 1;
+        double s = 0;
+        for (size_t j = a; j <= b; j++) s += x[j];
+        out[i] = s / (double)(b - a + 1);
+    }
+}
+
+double diag_std(const double *x, size_t n)
+{
+    if (n < 2) return 0;
+    double m = 0, s = 0;
+    for (size_t i = 0; i < n; i++) m += x[i];
+    m /= (double)n;
+    for (size_t i = 0; i < n; i++) s += (x[i] - m) * (x[i] - m);
+    return sqrt(s / (double)(n - 1));
+}
+
+double diag_rms_above(const double *x, size_t n, double fs_hz, double f_hz)
+{
+    size_t w = (size_t)lround(fs_hz / f_hz) | 1;
+    double *lo = malloc(n * sizeof *lo), s = 0;
+    if (!lo || n == 0) { free(lo); return 0; }
+    diag_smooth(x, n, w, lo);
+    for (size_t i = 0; i < n; i++) s += (x[i] - lo[i]) * (x[i] - lo[i]);
+    free(lo);
+    return sqrt(s / (double)n);
+}

@@ -1,0 +1,27 @@
+/* ext.c - the catalogue table and the extensions' derived figures. */
+#include <string.h>
+#include "ext.h"
+
+extern const ext_t ext_unloading_hysteresis, ext_secondary_mass_impact, ext_sensor_offset,
+    ext_barrier_compliance, ext_compartment_compliance, ext_braking_friction;
+
+static const ext_t *const catalogue[] = {
+    &ext_unloading_hysteresis, &ext_secondary_mass_impact, &ext_sensor_offset,
+    &ext_barrier_compliance,   &ext_compartment_compliance, &ext_braking_friction,
+};
+
+const ext_t *ext_at(int i)
+{
+    return i >= 0 && i < (int)(sizeof catalogue / sizeof catalogue[0]) ? catalogue[i] : NULL;
+}
+
+int ext_derived(const ext_t *e, const double *p, double dmax_m, const char **name, double *val, int max)
+{
+    if (e == &ext_unloading_hysteresis && max > 0) {
+        /* the unloading line through (dmax, F) reaches zero at dmax (1 - 1/ratio) */
+        name[0] = "permanent_crush_m";
+        val[0] = dmax_m * (1 - 1 / p[EXT_N_BASE]);
+        return 1;
+    }
+    return 0;
+}

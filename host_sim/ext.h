@@ -1,0 +1,62 @@
+/* ext.h - the diagnosis catalogue: physics extensions of the base pwlpm.
+ *
+ * Each extension is a model kind (host_sim/ext_NAME.c) whose parameters are
+ * the pwlpm's (the same names, bounds and order: EXT_PWLPM_PARAMS) followed by
+ * its own; its builder calls the pwlpm builder and adds masses and elements
+ * for the firmware integrator. Model files name the kind (model =
+ * unloading_hysteresis, ...) and carry the extension keys, so `crashsim
+ * simulate` runs augmented models like any other.
+ *
+ * Beside the kind, the diagnosis needs to know where the physics acts (to
+ * check that an improvement sits there), where the fit starts, and which
+ * values mean "no effect".
+ */
+#ifndef EXT_H
+#define EXT_H
+
+#include <stddef.h>
+#include "model.h"
+
+#define EXT_N_BASE 17   /* parameters of the pwlpm, first in every extension */
+#define EXT_MAX_START 4
+
+/* The pwlpm's parameter table (host_sim/model_pwlpm.c), repeated here because
+ * C cannot concatenate static arrays; test_diagnose checks it stays equal. */
+#define EXT_PWLPM_PARAMS \
+    {"mass_kg", 1, 1e5, MP_INPUT}, {"v0_kmh", 0.1, 300, MP_INPUT}, \
+    {"k1", 10, 1e8, MP_LOG}, {"k2", 10, 1e8, MP_LOG}, {"k3", 10, 1e8, MP_LOG}, {"k4", 10, 1e8, MP_LOG}, \
+    {"x1_m", 0.001, 3, 0}, {"x2_m", 0.001, 3, 0}, {"cm_m", 0.01, 3, MP_INPUT}, \
+    {"c1", 1, 1e6, MP_LOG}, {"c2", 1, 1e6, MP_LOG}, {"c3", 1, 1e6, MP_LOG}, {"c4", 1, 1e6, MP_LOG}, \
+    {"v1_ms", 0.01, 100, 0}, {"v2_ms", 0.01, 100, 0}, {"vcal_kmh", 0.1, 300, MP_INPUT}, \
+    {"extrapolate", -1, 1, MP_INPUT | MP_OPTIONAL}
+
+/* Where an extension's physics acts, on the augmented model's time line. */
+enum {
+    EXT_ALL,            /* from impact on */
+    EXT_AFTER_MC,       /* after maximum crush */
+    EXT_AFTER_SEP,      /* after separation (whole record if it has none) */
+    EXT_CONTACT,        /* while in contact, and 10 ms after */
+    EXT_AFTER_EVENT     /* after the extension's own event (a gap closing) */
+};
+
+typedef struct {
+    const model_kind_t *kind;   /* name = catalogue id */
+    int region;                 /* EXT_* */
+    /* Starting values of the extension parameters (the last kind->n_params -
+     * EXT_N_BASE) for start i (< EXT_MAX_START), from the test mass and the
+     * base fit's maximum crush; returns the number of starts. */
+    int (*start)(int i, double mass_kg, double dmax_m, double *ext);
+    /* Non-zero once the extension's event (a gap closing) has happened in
+     * positions x of the built system; NULL when it has none. */
+    int (*event)(const model_sys_t *sys, const double *x);
+    int needs_occupant;
+} ext_t;
+
+/* The catalogue in a fixed order; NULL past the end. */
+const ext_t *ext_at(int i);
+
+/* Derived parameters reported beside the fitted ones (e.g. the permanent
+ * crush of unloading_hysteresis): fills up to max names and values. */
+int ext_derived(const ext_t *e, const double *p, double dmax_m, const char **name, double *val, int max);
+
+#endif

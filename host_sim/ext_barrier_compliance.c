@@ -1,0 +1,37 @@
+/* ext_barrier_compliance.c - the barrier face has its own mass on a support
+ * stiffness barrier_mass_kg*(2 pi barrier_frequency_hz)^2 (10% damping);
+ * the vehicle's crush law acts between vehicle and barrier face. */
+#include <math.h>
+#include "ext.h"
+
+#define ZETA 0.1
+static const model_param_t params[] = {EXT_PWLPM_PARAMS, {"barrier_mass_kg", 50, 5000, MP_LOG},
+                                       {"barrier_frequency_hz", 5, 1000, MP_LOG}};
+extern const model_kind_t model_pwlpm;
+
+static int build(const double *p, model_sys_t *sys, char *err, unsigned long errlen)
+{
+    if (model_pwlpm.build(p, sys, err, errlen)) return -1;
+    double mb = p[EXT_N_BASE], w = 2 * M_PI * p[EXT_N_BASE + 1], k = mb * w * w;
+    sys->lpm.n_mass = 2;
+    sys->lpm.mass_kg[1] = (cs_real)mb;
+    sys->v0_ms[1] = 0;
+    sys->mass_name[1] = "barrier";
+    sys->lpm.elem[0].b = 1;
+    model_kelvin_elem(&sys->lpm.elem[sys->lpm.n_elem++], 1, LPM_GROUND, k, 2 * ZETA * mb * w, 0);
+    return 0;
+}
+
+const model_kind_t model_barrier_compliance = {
+    "barrier_compliance", "pwlpm into a barrier face of its own mass on a support spring",
+    (int)(sizeof params / sizeof params[0]), params, build};
+
+static int start(int i, double mass_kg, double dmax_m, double *ext)
+{
+    static const double f[] = {20, 60, 150};
+    (void)dmax_m;
+    if (i < 3) { ext[0] = 0.5 * mass_kg; ext[1] = f[i]; }
+    return 3;
+}
+
+const ext_t ext_barrier_compliance = {&model_barrier_compliance, EXT_CONTACT, start, NULL, 0};

@@ -1,0 +1,137 @@
+/* svg.c - line plots as SVG and the diagnosis report (svg.h). */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include "svg.h"
+
+#define W 720
+#define H 300
+#define L 60
+#define R 20
+#define T 30
+#define B 40
+
+static FILE *open_tmp(const char *path, char *tmp, size_t len)
+{
+    snprintf(tmp, len, "%s.tmp", path);
+    return fopen(tmp, "w");
+}
+
+static int close_tmp(FILE *f, const char *tmp, const char *path)
+{
+    int bad = ferror(f);
+    bad |= fclose(f) != 0;
+    if (bad || rename(tmp, path)) { remove(tmp); return -1; }
+    return 0;
+}
+
+int svg_plot(const char *path, const char *title, const char *ylabel, double dt, size_t n,
+             const svg_series_t *s, int ns, const diag_window_t *shade, int nshade)
+{
+    char tmp[1100];
+    double lo = INFINITY, hi = -INFINITY, tend = (double)(n ? n - 1 : 1) * dt * 1e3;
+    for (int k = 0; k < ns; k++)
+        for (size_t i = 0; i < n; i++)
+            if (isfinite(s[k].y[i])) { lo = fmin(lo, s[k].y[i]); hi = fmax(hi, s[k].y[i]); }
+    if (!(hi > lo)) { lo -= 1; hi += 1; }
+    double pad = 0.05 * (hi - lo);
+    lo -= pad;
+    hi += pad;
+    FILE *f = open_tmp(path, tmp, sizeof tmp);
+    if (!f) return -1;
+#define PX(t) (L + (W - L - R) * (t) / tend)
+#define PY(v) (T + (H - T - B) * (hi - (v)) / (hi - lo))
+    fprintf(f, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" font-family=\"sans-serif\" "
+               "font-size=\"11\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n", W, H);
+    for (int k = 0; k < nshade; k++)
+        fprintf(f, "<rect x=\"%.1f\" y=\"%d\" width=\"%.1f\" height=\"%d\" fill=\"#f4c542\" opacity=\"0.3\"/>\n",
+                PX(shade[k].t_start_s * 1e3), T, PX(shade[k].t_end_s * 1e3) - PX(shade[k].t_start_s * 1e3) + 1,
+                H - T - B);
+    fprintf(f, "<text x=\"%d\" y=\"18\" font-size=\"13\">%s</text>\n", L, title);
+    fprintf(f, "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" fill=\"none\" stroke=\"#444\"/>\n", L, T,
+            W - L - R, H - T - B);
+    for (int i = 0; i <= 5; i++) {
+        double v = lo + (hi - lo) * i / 5, t = tend * i / 5;
+        fprintf(f, "<text x=\"%d\" y=\"%.1f\" text-anchor=\"end\">%.3g</text>\n", L - 4, PY(v) + 4, v);
+        fprintf(f, "<text x=\"%.1f\" y=\"%d\" text-anchor=\"middle\">%.0f</text>\n", PX(t), H - B + 14, t);
+    }
+    if (lo < 0 && hi > 0)
+        fprintf(f, "<line x1=\"%d\" x2=\"%d\" y1=\"%.1f\" y2=\"%.1f\" stroke=\"#bbb\"/>\n", L, W - R, PY(0), PY(0));
+    fprintf(f, "<text x=\"%d\" y=\"%d\" text-anchor=\"middle\">time after impact (ms)</text>\n", (W + L) / 2, H - 8);
+    fprintf(f, "<text x=\"14\" y=\"%d\" transform=\"rotate(-90 14 %d)\" text-anchor=\"middle\">%s</text>\n",
+            H / 2, H / 2, ylabel);
+    size_t step = n > 1500 ? n / 1500 : 1;
+    for (int k = 0; k < ns; k++) {
+        fprintf(f, "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"1.2\" points=\"", s[k].color);
+        for (size_t i = 0; i < n; i += step) fprintf(f, "%.1f,%.1f ", PX((double)i * dt * 1e3), PY(s[k].y[i]));
+        fprintf(f, "\"/>\n<text x=\"%d\" y=\"%d\" fill=\"%s\">%s</text>\n", W - R - 160, T + 14 + 13 * k,
+                s[k].color, s[k].label);
+    }
+    fprintf(f, "</svg>\n");
+#undef PX
+#undef PY
+    return close_tmp(f, tmp, path);
+}
+
+int svg_report(const char *dir, const char *source, const diag_pulse_t *p, const diag_result_t *r,
+               char *err, size_t errlen)
+{
+    char path[1024], tmp[1100];
+    size_t n = p->n;
+    if (mkdir(dir, 0777) && errno != EEXIST) { snprintf(err, errlen, "%s: cannot create directory", dir); return -1; }
+    double *rb = malloc(n * sizeof *rb), *rg = malloc(n * sizeof *rg);
+    double *v[3] = {malloc(n * sizeof(double)), malloc(n * sizeof(double)), malloc(n * sizeof(double))};
+    int rc = -1;
+    if (!rb || !rg || !v[0] || !v[1] || !v[2]) goto done;
+    for (size_t i = 0; i < n; i++) {
+        rb[i] = r->sim_base.a_g[i] - p->a_g[i];
+        rg[i] = r->sim_aug.a_g[i] - p->a_g[i];
+        v[0][i] = p->v_ms[i] * 3.6;
+        v[1][i] = r->sim_base.v_ms[i] * 3.6;
+        v[2][i] = r->sim_aug.v_ms[i] * 3.6;
+    }
+    char aug[96];
+    snprintf(aug, sizeof aug, "augmented (%s)", r->finding);
+    svg_series_t sa[3] = {{p->a_g, "record (CFC 60)", "#222"}, {r->sim_base.a_g, "base pwlpm", "#1f77b4"},
+                          {r->sim_aug.a_g, aug, "#d62728"}};
+    svg_series_t sr[2] = {{rb, "base - record", "#1f77b4"}, {rg, "augmented - record", "#d62728"}};
+    svg_series_t sv[3] = {{v[0], "record", "#222"}, {v[1], "base pwlpm", "#1f77b4"}, {v[2], aug, "#d62728"}};
+    snprintf(path, sizeof path, "%s/accel.svg", dir);
+    if (svg_plot(path, "Acceleration", "g", p->dt_s, n, sa, 3, r->win, r->n_win)) goto done;
+    snprintf(path, sizeof path, "%s/residual.svg", dir);
+    if (svg_plot(path, "Residual of acceleration (mismatch windows shaded)", "g", p->dt_s, n, sr, 2, r->win,
+                 r->n_win)) goto done;
+    snprintf(path, sizeof path, "%s/velocity.svg", dir);
+    if (svg_plot(path, "Velocity", "km/h", p->dt_s, n, sv, 3, r->win, r->n_win)) goto done;
+    snprintf(path, sizeof path, "%s/index.html", dir);
+    FILE *f = open_tmp(path, tmp, sizeof tmp);
+    if (!f) goto done;
+    fprintf(f, "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>crashsim diagnose</title></head>\n"
+               "<body style=\"font-family:sans-serif;max-width:760px\">\n<h1>crashsim diagnose</h1>\n"
+               "<p>%s</p>\n<p><b>finding: %s</b>%s</p>\n<p>%s</p>\n", source, r->finding,
+            r->best >= 0 && !r->complete ? " (incomplete)" : "", r->explanation);
+    fprintf(f, "<table border=\"1\" cellpadding=\"3\"><tr><th></th><th>RMSE a (g)</th><th>RMSE v (km/h)</th>"
+               "<th>RMSE x (cm)</th><th>SG M %%</th><th>SG P %%</th><th>SG C %%</th><th>ANOVA mean %%</th>"
+               "<th>ANOVA std %%</th></tr>\n");
+    const metrics_t *m[2] = {&r->before, &r->after};
+    for (int i = 0; i < 2; i++)
+        fprintf(f, "<tr><td>%s</td><td>%.3f</td><td>%.3f</td><td>%.3f</td><td>%.2f</td><td>%.2f</td><td>%.2f</td>"
+                   "<td>%.2f</td><td>%.2f</td></tr>\n", i ? "after" : "before", m[i]->rmse_accel_g,
+                m[i]->rmse_vel_kmh, m[i]->rmse_disp_cm, m[i]->sg_m, m[i]->sg_p, m[i]->sg_c, m[i]->anova_mean,
+                m[i]->anova_std);
+    fprintf(f, "</table>\n<h2>Candidates</h2><table border=\"1\" cellpadding=\"3\"><tr><th>effect</th>"
+               "<th>delta BIC</th><th>RMSE a (g)</th><th>note</th></tr>\n");
+    for (int i = 0; i < r->n_cand; i++)
+        fprintf(f, "<tr><td>%s</td><td>%.2f</td><td>%.3f</td><td>%s</td></tr>\n", r->cand[i].effect,
+                r->cand[i].delta_ic, r->cand[i].rmse_g, r->cand[i].valid ? "" : r->cand[i].why_not);
+    fprintf(f, "</table>\n<p>noise %.3f g, N_eff %.0f</p>\n<img src=\"accel.svg\"><br><img src=\"residual.svg\">"
+               "<br><img src=\"velocity.svg\">\n</body></html>\n", r->sigma_g, r->n_eff);
+    rc = close_tmp(f, tmp, path);
+done:
+    if (rc) snprintf(err, errlen, "%s: cannot write the report", dir);
+    free(rb); free(rg); free(v[0]); free(v[1]); free(v[2]);
+    return rc;
+}

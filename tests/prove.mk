@@ -1,0 +1,19 @@
+# prove.mk - the diagnosis proof (issue 5). The generator and the scorer in
+# tests/synth/ are built from their own sources only: they never link the
+# code under test.
+SYNTH_SRC := tests/synth/synth_truth.c tests/synth/synth_case.c
+SYNTH_FLAGS := -std=c11 $(WARN) -O2 -D_DEFAULT_SOURCE
+
+$(BUILD)/crashsynth: tests/synth/crashsynth.c $(SYNTH_SRC) tests/synth/synth.h
+	@mkdir -p $(@D)
+	$(CC) $(SYNTH_FLAGS) -o $@ tests/synth/crashsynth.c $(SYNTH_SRC) -lm
+$(BUILD)/prove: tests/synth/prove.c $(SYNTH_SRC) tests/synth/synth.h
+	@mkdir -p $(@D)
+	$(CC) $(SYNTH_FLAGS) -o $@ tests/synth/prove.c $(SYNTH_SRC) -lm
+
+all: $(BUILD)/crashsynth $(BUILD)/prove
+
+.PHONY: prove
+prove: $(BUILD)/crashsim $(BUILD)/prove
+	@mkdir -p $(BUILD)/prove-data
+	$(BUILD)/prove $(BUILD)/crashsim $(BUILD)/prove-data

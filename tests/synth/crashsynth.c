@@ -1,0 +1,51 @@
+/* crashsynth - write the proof's synthetic recordings (tests/synth/synth.h).
+ *   crashsynth --list              one line per case: index, effect, strength
+ *   crashsynth CASE OUT.csv        case CASE as OUT.csv plus OUT.csv.truth
+ *   crashsynth --all DIR           every case as DIR/case_NN.csv (+ .truth)
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "synth.h"
+
+static void line(const syn_case_t *c)
+{
+    printf("%2d %-24s %-8s strength %5.1f%%  m %4.0f kg  v0 %4.1f km/h  %2.0f kHz  peak %5.1f g  active %.3f-%.3f s",
+           c->index, syn_effect_id(c->truth.effect), c->tier, 100 * c->strength, c->truth.mass_kg,
+           c->truth.v0_ms * 3.6, c->noise.fs_hz / 1000, c->peak_g, c->t_active[0], c->t_active[1]);
+    for (int i = 0; i < syn_n_params(c->truth.effect); i++)
+        printf("  %s %.4g", syn_param_name(c->truth.effect, i), c->truth.p[i]);
+    printf("\n");
+}
+
+int main(int argc, char **argv)
+{
+    syn_case_t c;
+    if (argc == 2 && !strcmp(argv[1], "--list")) {
+        for (int i = 0; i < syn_case_count(); i++) { syn_case_make(&c, i); line(&c); }
+        return 0;
+    }
+    if (argc == 3 && !strcmp(argv[1], "--all")) {
+        char p[1024];
+        for (int i = 0; i < syn_case_count(); i++) {
+            syn_case_make(&c, i);
+            snprintf(p, sizeof p, "%s/case_%02d.csv", argv[2], i);
+            if (syn_case_write(&c, p)) { fprintf(stderr, "crashsynth: cannot write %s\n", p); return 1; }
+        }
+        return 0;
+    }
+    if (argc == 3) {
+        char *end;
+        long i = strtol(argv[1], &end, 10);
+        if (*end || i < 0 || i >= syn_case_count()) {
+            fprintf(stderr, "crashsynth: case must be 0..%d\n", syn_case_count() - 1);
+            return 2;
+        }
+        syn_case_make(&c, (int)i);
+        if (syn_case_write(&c, argv[2])) { fprintf(stderr, "crashsynth: cannot write %s\n", argv[2]); return 1; }
+        line(&c);
+        return 0;
+    }
+    fprintf(stderr, "usage: crashsynth --list | CASE OUT.csv | --all DIR\n");
+    return 2;
+}

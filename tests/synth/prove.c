@@ -1,0 +1,176 @@
+/* prove - the proof of `crashsim diagnose` on concealed synthetic data.
+ *
+ *   prove CRASHSIM WORKDIR [CASE ...]     (default: every case of synth.h)
+ *
+ * For each case: write the recording (tests/synth, independent of the code
+ * under test), run `CRASHSIM diagnose FILE --mass M --v0 V --json`, read the
+ * finding, its windows and parameters, and score against the truth:
+ * confusion matrix, share of mismatch windows overlapping the true active
+ * region, parameter recovery errors, the fit improvement of every finding,
+ * false alarms on controls. Detectability in principle is judged by the
+ * refit of the TRUE augmented structure: its delta BIC from the candidates
+ * list (below -6 = detectable). Exit 0 when every goal is met, 1 otherwise.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "synth.h"
+
+#define NF (SYN_EFFECTS + 1) /* findings: the effects (none = 0) and "unexplained" */
+
+static char *slurp(FILE *f)
+{
+    size_t cap = 1 << 16, n = 0;
+    char *b = malloc(cap);
+    for (size_t k; b && (k = fread(b + n, 1, cap - n - 1, f)) > 0;) {
+        n += k;
+        if (n + 1 >= cap) b = realloc(b, cap *= 2);
+    }
+    if (b) b[n] = 0;
+    return b;
+}
+
+/* The value after "key": from p on (string into out, or a number). */
+static const char *key_at(const char *p, const char *key)
+{
+    char k[96];
+    snprintf(k, sizeof k, "\"%s\":", key);
+    const char *q = p ? strstr(p, k) : NULL;
+    return q ? q + strlen(k) : NULL;
+}
+static double num_after(const char *p, const char *key)
+{
+    const char *q = key_at(p, key);
+    return q ? strtod(q, NULL) : NAN;
+}
+static void str_after(const char *p, const char *key, char *out, size_t len)
+{
+    const char *q = key_at(p, key);
+    out[0] = 0;
+    if (!q || !(q = strchr(q, '"'))) return;
+    size_t i = 0;
+    for (q++; *q && *q != '"' && i + 1 < len; q++) out[i++] = *q;
+    out[i] = 0;
+}
+
+static int finding_index(const char *f)
+{
+    for (int e = 0; e < SYN_EFFECTS; e++)
+        if (!strcmp(f, syn_effect_id(e))) return e;
+    return SYN_EFFECTS; /* unexplained (or anything else) */
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 3) { fprintf(stderr, "usage: prove CRASHSIM WORKDIR [CASE ...]\n"); return 2; }
+    int ncase = argc > 3 ? argc - 3 : syn_case_count();
+    int conf[SYN_EFFECTS][NF] = {{0}};
+    int eff_cases = 0, correct = 0, det_cases = 0, det_correct = 0, controls = 0, alarms = 0, unexpl_ctrl = 0;
+    int win_total = 0, win_on = 0, improved = 0, correct_findings = 0;
+    double perr_sum[SYN_EFFECTS][SYN_MAX_P] = {{0}};
+    int perr_n[SYN_EFFECTS] = {0};
+    printf("%-3s %-23s %-8s %6s  %-23s %-5s %8s %6s  %-13s  %s\n", "#", "truth", "tier", "str%", "finding", "compl",
+           "dBICtrue", "win", "rmse a (g)", "parameter errors");
+    for (int ci = 0; ci < ncase; ci++) {
+        int idx = argc > 3 ? atoi(argv[3 + ci]) : ci;
+        syn_case_t c;
+        syn_case_make(&c, idx);
+        char path[1024], cmd[2300];
+        snprintf(path, sizeof path, "%s/case_%02d.csv", argv[2], idx);
+        if (syn_case_write(&c, path)) { fprintf(stderr, "prove: cannot write %s\n", path); return 2; }
+        snprintf(cmd, sizeof cmd, "%s diagnose %s --mass %.3f --v0 %.4f --json", argv[1], path, c.truth.mass_kg,
+                 c.truth.v0_ms * 3.6);
+        FILE *f = popen(cmd, "r");
+        char *js = f ? slurp(f) : NULL;
+        int rc = f ? pclose(f) : -1;
+        if (!js || rc != 0) { fprintf(stderr, "prove: '%s' failed (%d)\n", cmd, rc); free(js); return 2; }
+
+        char fnd[64];
+        str_after(js, "finding", fnd, sizeof fnd);
+        int fi = finding_index(fnd), te = c.truth.effect;
+        const char *cpl = key_at(js, "complete");
+        int complete = cpl && strncmp(cpl, " true", 5) == 0;
+        conf[te][fi]++;
+        /* the true structure's refit, from the candidates list */
+        double dtrue = NAN;
+        char pat[96];
+        snprintf(pat, sizeof pat, "\"effect\": \"%s\"", syn_effect_id(te));
+        const char *tc = te ? strstr(js, pat) : NULL;
+        if (tc) dtrue = num_after(tc, "delta_ic");
+        /* windows */
+        int wn = 0, won = 0;
+        const char *w = key_at(js, "mismatch"), *wend = key_at(js, "candidates");
+        while (w && (w = key_at(w, "t_start_s")) && (!wend || w < wend)) {
+            double a = strtod(w, NULL), b = num_after(w, "t_end_s");
+            wn++;
+            if (te && b >= c.t_active[0] && a <= c.t_active[1]) won++;
+        }
+        double rb = num_after(key_at(js, "fit_before"), "rmse_accel_g");
+        double ra = num_after(key_at(js, "fit_after"), "rmse_accel_g");
+        char perr[256] = "";
+        if (te == SYN_NONE) {
+            controls++;
+            if (fi != SYN_NONE && fi != SYN_EFFECTS) alarms++;
+            if (fi == SYN_EFFECTS) unexpl_ctrl++;
+        } else {
+            eff_cases++;
+            win_total += wn;
+            win_on += won;
+            int det = isfinite(dtrue) && dtrue < -6;
+            det_cases += det;
+            if (fi == te) {
+                correct++;
+                det_correct += det;
+                correct_findings++;
+                improved += ra < rb;
+                const char *pp = key_at(js, "\"params\": {") ? NULL : NULL;
+                (void)pp;
+                /* the finding's params: the last "params" object in the output */
+                const char *last = NULL, *q = js;
+                while ((q = key_at(q, "params"))) last = q;
+                size_t o = 0;
+                for (int k = 0; k < syn_n_params(te); k++) {
+                    double got = num_after(last, syn_param_name(te, k)), want = c.truth.p[k];
+                    double e = fabs(got - want) / fmax(fabs(want), 1e-9);
+                    perr_sum[te][k] += e;
+                    o += (size_t)snprintf(perr + o, sizeof perr - o, "%s %.3g/%.3g ", syn_param_name(te, k), got, want);
+                }
+                perr_n[te]++;
+            }
+        }
+        char rms[32];
+        snprintf(rms, sizeof rms, "%.3f->%.3f", rb, ra);
+        printf("%-3d %-23s %-8s %6.1f  %-23s %-5s %8.1f %3d/%-2d  %-13s  %s\n", idx, syn_effect_id(te), c.tier,
+               100 * c.strength, fnd, complete ? "yes" : "no", dtrue, won, wn, rms, perr);
+        fflush(stdout);
+        free(js);
+    }
+
+    printf("\nconfusion matrix (rows truth, columns finding)\n%-23s", "");
+    for (int f = 0; f < NF; f++) printf(" %5.5s", f < SYN_EFFECTS ? syn_effect_id(f) : "unexp");
+    printf("\n");
+    for (int t = 0; t < SYN_EFFECTS; t++) {
+        printf("%-23s", syn_effect_id(t));
+        for (int f = 0; f < NF; f++) printf(" %5d", conf[t][f]);
+        printf("\n");
+    }
+    printf("\nparameter recovery (mean relative error over correct findings)\n");
+    for (int t = 1; t < SYN_EFFECTS; t++) {
+        if (!perr_n[t]) continue;
+        printf("  %-23s", syn_effect_id(t));
+        for (int k = 0; k < syn_n_params(t); k++) printf(" %s %.1f%%", syn_param_name(t, k), 100 * perr_sum[t][k] / perr_n[t]);
+        printf("\n");
+    }
+    double att = eff_cases ? (double)correct / eff_cases : 1, fa = controls ? (double)alarms / controls : 0;
+    double won_share = win_total ? (double)win_on / win_total : 1;
+    printf("\ncorrect attribution: %d/%d = %.1f%% (goal >= 90%%); on cases detectable in principle "
+           "(true structure's delta BIC < -6): %d/%d\n", correct, eff_cases, 100 * att, det_correct, det_cases);
+    printf("false alarms on controls: %d/%d = %.1f%% (goal <= 5%%); controls called unexplained: %d\n", alarms,
+           controls, 100 * fa, unexpl_ctrl);
+    printf("mismatch windows on target: %d/%d = %.1f%% (goal >= 90%%)\n", win_on, win_total, 100 * won_share);
+    printf("correct findings improving the acceleration RMSE: %d/%d (goal: all)\n", improved, correct_findings);
+    int ok = att >= 0.9 && fa <= 0.05 && won_share >= 0.9 && improved == correct_findings;
+    printf("prove: goals %s\n", ok ? "met" : "NOT met");
+    return ok ? 0 : 1;
+}

@@ -1,0 +1,282 @@
+/* synth_case.c - the proof set: cases drawn from fixed seeds, effect strength
+ * set by bisection to a target share of the pulse peak, logger noise, files.
+ *
+ * Set: 14 controls, then 8 cases per effect. Per effect the strength targets
+ * are two "edge" (1-4% of the peak), three "moderate" (4-10%) and three
+ * "clear" (10-19%) cases; braking friction is set by mu (0.15-0.9). The
+ * strength is max|a_effect - a_base| / max|a_base| with both pulses smoothed
+ * to the CFC 60 bandwidth (4.4 ms moving average): an unfiltered measure
+ * would count the first-millisecond transients no filtered trace shows.
+ * The tier is named from the strength reached (edge < 4% <= moderate < 10%).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "synth.h"
+
+#define G0 9.80665
+#define N_CONTROL 14
+#define PER_EFFECT 8
+
+static const char *const effect_ids[SYN_EFFECTS] = {
+    "none", "unloading_hysteresis", "secondary_mass_impact", "sensor_offset",
+    "barrier_compliance", "compartment_compliance", "braking_friction",
+};
+static const int n_params[SYN_EFFECTS] = {0, 2, 3, 1, 2, 2, 1};
+static const char *const param_names[SYN_EFFECTS][SYN_MAX_P] = {
+    {0}, {"unloading_ratio", "permanent_crush_m"},
+    {"gap_m", "engine_mass_kg", "mount_frequency_hz"}, {"offset_g"},
+    {"barrier_mass_kg", "barrier_frequency_hz"}, {"compartment_mass_kg", "frequency_hz"}, {"mu"},
+};
+
+const char *syn_effect_id(int e) { return effect_ids[e]; }
+int syn_n_params(int e) { return n_params[e]; }
+const char *syn_param_name(int e, int i) { return param_names[e][i]; }
+int syn_case_count(void) { return N_CONTROL + PER_EFFECT * (SYN_EFFECTS - 1); }
+
+/* splitmix64: a tiny, seedable, portable generator (same numbers everywhere). */
+typedef struct { unsigned long long s; } rng_t;
+static double uni(rng_t *r)
+{
+    unsigned long long z = (r->s += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return (double)((z ^ (z >> 31)) >> 11) * (1.0 / 9007199254740992.0);
+}
+static double range(rng_t *r, double lo, double hi) { return lo + (hi - lo) * uni(r); }
+static double gauss(rng_t *r)
+{
+    double u = uni(r), v = uni(r);
+    return sqrt(-2 * log(u + 1e-300)) * cos(2 * M_PI * v);
+}
+
+static size_t n_after(const syn_case_t *c) { return (size_t)lround(c->noise.dur_s * c->noise.fs_hz); }
+
+/* Map the magnitude u in [0, 1] onto the effect's strength parameter. */
+static void set_magnitude(syn_truth_t *t, double u)
+{
+    switch (t->effect) {
+    case SYN_HYSTERESIS: t->p[0] = 1 + 0.01 * exp(u * log(2000.0)); break;
+    case SYN_SECONDARY: t->p[0] = t->aux_gap_hi * (1 - 0.75 * u); break;
+    case SYN_BARRIER: t->p[1] = 300 * exp(-u * log(300 / 12.0)); break;
+    case SYN_COMPARTMENT: t->p[1] = 1000 * exp(-u * log(1000 / 12.0)); break;
+    default: break;
+    }
+}
+
+/* Centered moving average over 4.4 ms (-3 dB near 100 Hz, the CFC 60
+ * bandwidth the diagnosis looks at); the record before impact is at rest. */
+static void smooth(const double *a, size_t n, double fs, double *out)
+{
+    long w = lround(0.0044 * fs / 2);
+    for (size_t i = 0; i < n; i++) {
+        double s = 0;
+        for (long j = -w; j <= w; j++) {
+            long k = (long)i + j;
+            if (k >= 0 && k < (long)n) s += a[k];
+        }
+        out[i] = s / (double)(2 * w + 1);
+    }
+}
+
+/* Strength: max |smooth(a_eff) - smooth(a_base)| / max |smooth(a_base)|;
+ * acc gets the effect's unsmoothed pulse. */
+static double strength_of(const syn_case_t *c, const double *base_s, double *acc, double *tmp, size_t n,
+                          double peak_s)
+{
+    syn_truth_run(&c->truth, 0, c->noise.fs_hz, n, acc, NULL);
+    smooth(acc, n, c->noise.fs_hz, tmp);
+    double m = 0;
+    for (size_t i = 0; i < n; i++) m = fmax(m, fabs(tmp[i] - base_s[i]));
+    return m / peak_s;
+}
+
+static void draw_base(syn_case_t *c, rng_t *r)
+{
+    syn_truth_t *t = &c->truth;
+    t->mass_kg = range(r, 800, 2200);
+    t->v0_ms = range(r, 30, 64) / 3.6;
+    double tm = range(r, 0.055, 0.085), w = M_PI / (2 * tm);
+    double keq = t->mass_kg * w * w, cm = t->v0_ms / w;
+    double zeta = range(r, 0.08, 0.3), ceq = 2 * zeta * sqrt(keq * t->mass_kg);
+    double kx[4] = {0, range(r, 0.2, 0.35) * cm, range(r, 0.5, 0.7) * cm, 1.1 * cm};
+    double kv[4] = {range(r, 0.4, 1.2), range(r, 0.8, 1.4), range(r, 0.7, 1.3), range(r, 0.7, 1.5)};
+    double cx[4] = {0, 0.3 * t->v0_ms, 0.65 * t->v0_ms, t->v0_ms};
+    for (int i = 0; i < 4; i++) {
+        t->kx[i] = kx[i];
+        t->kval[i] = keq * kv[i];
+        t->cx[i] = cx[i];
+        t->cval[i] = ceq * range(r, 0.5, 1.5);
+    }
+    syn_noise_t *z = &c->noise;
+    z->fs_hz = (c->index % 2) ? 20000 : 10000;
+    z->pre_s = range(r, 0.010, 0.020);
+    z->dur_s = 0.16;
+    z->bias_g = range(r, -0.3, 0.3);
+    z->white_g = range(r, 0.05, 0.4);
+    z->ring_share = range(r, 0.03, 0.10);
+    z->ring_hz[0] = range(r, 150, 400);
+    z->ring_hz[1] = range(r, 400, 900);
+    z->ring_zeta[0] = range(r, 0.02, 0.08);
+    z->ring_zeta[1] = range(r, 0.02, 0.08);
+}
+
+static void draw_effect(syn_case_t *c, rng_t *r, int slot)
+{
+    syn_truth_t *t = &c->truth;
+    static const char *const tiers[PER_EFFECT] = {"edge", "edge", "moderate", "moderate",
+                                                  "moderate", "clear", "clear", "clear"};
+    static const double lo[3] = {0.01, 0.04, 0.10}, hi[3] = {0.04, 0.10, 0.19};
+    int tier = slot < 2 ? 0 : slot < 5 ? 1 : 2;
+    c->tier = tiers[slot];
+    c->target_share = range(r, lo[tier], hi[tier]);
+    switch (t->effect) {
+    case SYN_SECONDARY:
+        t->p[1] = t->mass_kg * range(r, 0.06, 0.14);
+        t->p[2] = range(r, 8, 25);
+        t->aux = 1.5e6 * range(r, 0.7, 1.4);
+        break;
+    case SYN_OFFSET: break; /* set from the peak below */
+    case SYN_BARRIER: t->p[0] = range(r, 300, 1500); break;
+    case SYN_COMPARTMENT: t->p[0] = t->mass_kg * range(r, 0.6, 0.85); break;
+    case SYN_FRICTION: t->p[0] = range(r, 0.15, 0.9); c->target_share = 0; break;
+    default: break;
+    }
+}
+
+void syn_case_make(syn_case_t *c, int index)
+{
+    memset(c, 0, sizeof *c);
+    c->index = index;
+    c->seed = 20261212ul + 7919ul * (unsigned long)index;
+    rng_t r = {c->seed};
+    int eff = index < N_CONTROL ? SYN_NONE : 1 + (index - N_CONTROL) / PER_EFFECT;
+    c->truth.effect = eff;
+    c->tier = "control";
+    draw_base(c, &r);
+    if (eff != SYN_NONE) draw_effect(c, &r, (index - N_CONTROL) % PER_EFFECT);
+    if (eff == SYN_HYSTERESIS) /* flatten k near max crush: ratio 1 then nears elastic unloading */
+        c->truth.kval[3] = c->truth.kval[2] = 0.5 * (c->truth.kval[2] + c->truth.kval[3]);
+
+    size_t n = n_after(c);
+    double *base = malloc(n * sizeof *base), *acc = malloc(n * sizeof *acc);
+    double *base_s = malloc(n * sizeof *base_s), *tmp = malloc(n * sizeof *tmp);
+    if (!base || !acc || !base_s || !tmp) { free(base); free(acc); free(base_s); free(tmp); return; }
+    double dmax;
+    double tmax = syn_truth_run(&c->truth, 1, c->noise.fs_hz, n, base, &dmax);
+    smooth(base, n, c->noise.fs_hz, base_s);
+    double peak = 0, peak_s = 0;
+    for (size_t i = 0; i < n; i++) { peak = fmax(peak, fabs(base[i])); peak_s = fmax(peak_s, fabs(base_s[i])); }
+    c->peak_g = peak / G0;
+    c->noise.range_g = c->peak_g * 1.6 < 100 ? 100 : 200;
+    c->truth.aux_gap_hi = 1.05 * dmax;
+
+    if (eff == SYN_OFFSET) {
+        c->truth.p[0] = (uni(&r) < 0.5 ? -1 : 1) * c->target_share * peak_s / G0;
+    } else if (eff != SYN_NONE && eff != SYN_FRICTION) {
+        double a = 0, b = 1;
+        set_magnitude(&c->truth, b);
+        if (strength_of(c, base_s, acc, tmp, n, peak_s) > c->target_share) {
+            for (int it = 0; it < 18; it++) {
+                double u = 0.5 * (a + b);
+                set_magnitude(&c->truth, u);
+                if (strength_of(c, base_s, acc, tmp, n, peak_s) > c->target_share) b = u; else a = u;
+            }
+            set_magnitude(&c->truth, a);
+        }
+    }
+    if (eff != SYN_NONE) {
+        c->strength = strength_of(c, base_s, acc, tmp, n, peak_s);
+        c->tier = c->strength < 0.04 ? "edge" : c->strength < 0.10 ? "moderate" : "clear";
+        double m = 0;
+        for (size_t i = 0; i < n; i++) m = fmax(m, fabs(tmp[i] - base_s[i]));
+        size_t i0 = n, i1 = 0;
+        for (size_t i = 0; i < n; i++)
+            if (fabs(tmp[i] - base_s[i]) > 0.05 * m) { if (i0 == n) i0 = i; i1 = i; }
+        c->t_active[0] = (double)i0 / c->noise.fs_hz;
+        c->t_active[1] = (double)i1 / c->noise.fs_hz;
+        if (eff == SYN_HYSTERESIS) c->truth.p[1] = dmax * (1 - 1 / c->truth.p[0]);
+    }
+    (void)tmax;
+    free(base); free(acc); free(base_s); free(tmp);
+}
+
+/* One structural mode driven by the pulse's jerk, integrated at 20 sub-steps
+ * per sample (semi-implicit Euler; stable well past 900 Hz at 10 kHz). */
+static void ring_mode(const double *a, size_t n, double fs, double f_hz, double zeta, double *out)
+{
+    double w = 2 * M_PI * f_hz, h = 1.0 / (fs * 20), y = 0, yd = 0;
+    for (size_t i = 0; i < n; i++) {
+        double jerk = i ? (a[i] - a[i - 1]) * fs : 0;
+        for (int j = 0; j < 20; j++) {
+            yd += h * (w * jerk - 2 * zeta * w * yd - w * w * y);
+            y += h * yd;
+        }
+        out[i] = y;
+    }
+}
+
+int syn_case_record(const syn_case_t *c, double **accel_g, size_t *n_out)
+{
+    const syn_noise_t *z = &c->noise;
+    size_t npre = (size_t)lround(z->pre_s * z->fs_hz), na = n_after(c), n = npre + na;
+    double *a = calloc(na, sizeof *a), *ring = calloc(na, sizeof *ring), *mode = calloc(na, sizeof *mode);
+    double *out = calloc(n, sizeof *out);
+    if (!a || !ring || !mode || !out) { free(a); free(ring); free(mode); free(out); return -1; }
+    syn_truth_run(&c->truth, 0, z->fs_hz, na, a, NULL);
+    for (int k = 0; k < 2; k++) {
+        ring_mode(a, na, z->fs_hz, z->ring_hz[k], z->ring_zeta[k], mode);
+        double s2 = 0; size_t cnt = 0;
+        for (size_t i = 0; i < na; i++)
+            if (fabs(a[i]) > 0.05 * c->peak_g * G0) { s2 += mode[i] * mode[i]; cnt++; }
+        double scale = cnt && s2 > 0 ? z->ring_share * c->peak_g * G0 / sqrt(2 * s2 / (double)cnt) : 0;
+        for (size_t i = 0; i < na; i++) ring[i] += scale * mode[i];
+    }
+    rng_t r = {c->seed ^ 0xA5A5A5A5ull};
+    double q = 2 * z->range_g / 65536.0;
+    for (size_t i = 0; i < n; i++) {
+        double g = i < npre ? 0 : (a[i - npre] + ring[i - npre]) / G0;
+        g += z->bias_g + z->white_g * gauss(&r);
+        double code = floor(g / q + 0.5);
+        if (code > 32767) code = 32767;
+        if (code < -32768) code = -32768;
+        out[i] = code * q;
+    }
+    free(a); free(ring); free(mode);
+    *accel_g = out;
+    *n_out = n;
+    return 0;
+}
+
+int syn_case_write(const syn_case_t *c, const char *path)
+{
+    double *g;
+    size_t n;
+    if (syn_case_record(c, &g, &n)) return -1;
+    FILE *f = fopen(path, "w");
+    if (!f) { free(g); return -1; }
+    size_t npre = (size_t)lround(c->noise.pre_s * c->noise.fs_hz);
+    fprintf(f, "time_s,accel_g\n");
+    for (size_t i = 0; i < n; i++)
+        fprintf(f, "%.7f,%.6f\n", ((double)i - (double)npre) / c->noise.fs_hz, g[i]);
+    free(g);
+    if (fclose(f)) return -1;
+
+    char tp[1024];
+    snprintf(tp, sizeof tp, "%s.truth", path);
+    f = fopen(tp, "w");
+    if (!f) return -1;
+    const syn_truth_t *t = &c->truth;
+    fprintf(f, "# synthetic recording, crashsynth case %d (seed %lu)\n", c->index, c->seed);
+    fprintf(f, "effect = %s\ntier = %s\nstrength_share = %.5f\n", syn_effect_id(t->effect), c->tier, c->strength);
+    fprintf(f, "t_active_start_s = %.5f\nt_active_end_s = %.5f\n", c->t_active[0], c->t_active[1]);
+    for (int i = 0; i < syn_n_params(t->effect); i++)
+        fprintf(f, "%s = %.6g\n", syn_param_name(t->effect, i), t->p[i]);
+    fprintf(f, "mass_kg = %.3f\nv0_kmh = %.4f\nfs_hz = %.0f\npeak_g = %.4f\n", t->mass_kg, t->v0_ms * 3.6,
+            c->noise.fs_hz, c->peak_g);
+    fprintf(f, "white_g = %.4f\nring_share = %.4f\nring_hz = %.1f,%.1f\nbias_g = %.4f\nrange_g = %.0f\n",
+            c->noise.white_g, c->noise.ring_share, c->noise.ring_hz[0], c->noise.ring_hz[1], c->noise.bias_g,
+            c->noise.range_g);
+    return fclose(f) ? -1 : 0;
+}

@@ -36,6 +36,7 @@ void logger_cfg_default(logger_cfg_t *c, const hal_source_t *src)
     c->rearm = 1;
     c->t0_s = 0.0;
     kin_config_default(&c->kin, (double)src->rate_hz, src->v0_ms);
+    c->model = 0;
 }
 
 int logger_init(logger_t *lg, const logger_cfg_t *c)
@@ -76,7 +77,8 @@ int logger_init(logger_t *lg, const logger_cfg_t *c)
     lg->line_n = 0;
     lg->reports = 0;
     lg->report = none;
-    /* PREDICT HOOK: predict_init(&lg->pred, ...); */
+    /* PREDICT HOOK: off (-1) when v0 is unknown or the rate does not fit */
+    (void)predict_init(&lg->pred, c->model, c->v0_ms, fs);
     return 0;
 }
 
@@ -250,6 +252,7 @@ static void start_event(logger_t *lg)
     lg->pulse_phase = 0;
     lg->fl_a = lg->fl_b = 0;
     asi_reset_max(&lg->asi);
+    predict_reset(&lg->pred);   /* PREDICT HOOK */
     uint32_t slots = hal_store_size() / LOGGER_SLOT_BYTES;
     lg->store_ok = slots > 0;
     if (lg->store_ok) {
@@ -296,8 +299,13 @@ static void freeze(logger_t *lg, int reason)
     r->delay_s = lg->delay_s;
     r->pulse_n = lg->pulse_n;
     r->pulse_decim = lg->pulse_decim;
-    r->n_pred = 0;
-    /* PREDICT HOOK: copy lg->pred's results into r->pred[], r->n_pred. */
+    /* PREDICT HOOK: at_s stays time after contact; the predicted time of
+     * maximum crush goes to the report's time base like the measured one */
+    r->n_pred = (uint8_t)predict_count(&lg->pred);
+    for (int i = 0; i < r->n_pred; i++) {
+        r->pred[i] = *predict_get(&lg->pred, i);
+        r->pred[i].t_max_crush_s = (cs_real)(onset + (double)r->pred[i].t_max_crush_s);
+    }
 
     uint32_t *w = lg->words + 4;
     w[LREC_SAMPLES] = r->samples;
@@ -400,7 +408,8 @@ static int take_sample(logger_t *lg, const hal_sample_t *s)
         lg->state = LOGGER_IN_EVENT;
     }
     asi_step(&lg->asi, a);
-    /* PREDICT HOOK: in IN_EVENT / POST_EVENT, predict_tick(&lg->pred, kin_result(&lg->kin)); */
+    if (lg->state == LOGGER_IN_EVENT || lg->state == LOGGER_POST_EVENT)   /* PREDICT HOOK */
+        predict_step(&lg->pred, kin_result(&lg->kin), asi_max(&lg->asi));
     return loud;
 }
 

@@ -100,6 +100,8 @@ typedef struct {
     int rearm;            /* after REPORT: 1 = ARMED again, 0 = DONE */
     double t0_s;          /* time of sample 0 in the report's time base */
     kin_config_t kin;     /* onset / trigger levels (kin_config_default) */
+    const lpm_model_t *model; /* PREDICT HOOK: vehicle model to predict with
+                               * (predict.h), NULL = no prediction */
 } logger_cfg_t;
 
 typedef struct {
@@ -157,7 +159,7 @@ typedef struct {
     cfc_t filt[CS_AXES];
     asi_t asi;
     kin_t kin;
-    /* PREDICT HOOK: predict_t pred;  (state of the on-logger prediction) */
+    predict_t pred;              /* PREDICT HOOK (target issue): the on-logger prediction */
     cs_real last_good[CS_AXES];
     cs_real f[CS_AXES];          /* latest filtered sample */
     cs_real delay_s;

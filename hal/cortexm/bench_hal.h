@@ -8,6 +8,8 @@
 
 typedef struct {
     double t0_s;              /* time of sample 0 in the recording */
+    double mass_kg;           /* 0 = unknown */
+    char source[128];         /* the recording's name */
     int has_model;            /* a prediction model is on the tape */
     lpm_model_t model;
 } bench_config_t;

@@ -55,7 +55,7 @@ int bench_open(const char *path, int paced, bench_config_t *cfg)
 {
     uint8_t h[TAPE_HEADER_BYTES];
     memset(&hal.st, 0, sizeof hal.st);
-    hal.out = sh_stdout();
+    hal.out = sh_stderr();   /* stdout carries only the report */
     hal.fd = sh_open(path, SH_RDONLY_BIN);
     if (hal.fd < 0) return -1;
     if (read_all(h, sizeof h) || memcmp(h, TAPE_MAGIC, 8)) return -2;
@@ -66,6 +66,9 @@ int bench_open(const char *path, int paced, bench_config_t *cfg)
     hal.src.range_g = rdf(h + 24);
     memcpy(&cfg->t0_s, h + 28, 8);
     cfg->has_model = rd32(h + 36) != 0;
+    memcpy(&cfg->mass_kg, h + 40, 8);
+    memcpy(cfg->source, h + 48, sizeof cfg->source);
+    cfg->source[sizeof cfg->source - 1] = '\0';
     if (cfg->has_model) {
         /* the staging ring is free before the run: read the model through it */
         if (read_all(hal.stage, TAPE_MODEL_BYTES) || tape_get_model(hal.stage, &cfg->model)) return -3;
@@ -148,7 +151,7 @@ uint32_t hal_clock_us(void)
 
 void hal_out_write(const char *text, size_t n)
 {
-    if (n) sh_write(hal.out, text, n);
+    if (n) sh_write(hal.out, text, n);   /* the logger's console: host stderr */
 }
 
 uint32_t hal_store_size(void) { return (uint32_t)(uintptr_t)__evstore_size; }

@@ -1,15 +1,95 @@
-/* main.c - the bench image: smoke version */
-#include "semihost.h"
+/* main.c - the bench image: the logger core on the emulated Cortex-M4F.
+ *
+ *   qemu-system-arm -M mps2-an386 ... -kernel firmware.elf -append "firmware [--paced] [--text] TAPE"
+ *
+ * Runs the logger over the tape (tape.h) exactly as `crashsim replay` runs
+ * it over a recording on the host (host_sim/replay.c: same configuration,
+ * first event's report, events counted over the whole tape), then prints
+ * the same report (hal/report.c; JSON by default, --text for the summary)
+ * on stdout. The logger's own console lines go to stderr, and so does one
+ * "target:" line with the bench figures: ticks, timer-0 counts, the worst
+ * tick and its sample, pacing overruns, stack high-water mark.
+ * Exit status (QEMU's): 0 = the run completed and the report was written,
+ * 2 = bad command line or tape, 3 = the logger refused the configuration,
+ * 4 = the report did not fit, 128+n = fault n (startup.c).
+ */
+#include <stdio.h>
+#include <string.h>
 #include "hal.h"
+#include "logger.h"
+#include "report.h"
+#include "semihost.h"
 #include "bench_hal.h"
+#include "board.h"
+
+extern uint32_t __stack_limit[], __stack_top[];
+
+static logger_t logger;           /* all of the core's state and buffers */
+static bench_config_t bench;
+static char text[4096];
+
+static void err(const char *s) { sh_write(sh_stderr(), s, strlen(s)); }
+
+static uint32_t stack_used(void)
+{
+    const uint32_t *p = __stack_limit;
+    while (p < __stack_top && *p == STACK_PAINT) p++;
+    return (uint32_t)((uintptr_t)__stack_top - (uintptr_t)p);
+}
+
 int main(void)
 {
-    static const char msg[] = "{\"hello\": 1}\n";
-    char cmd[256];
-    int n = sh_cmdline(cmd, sizeof cmd);
-    sh_write(sh_stdout(), msg, sizeof msg - 1);
-    sh_write(sh_stderr(), "stderr line\n", 12);
-    if (n > 0) { sh_write(sh_stderr(), cmd, (size_t)n); sh_write(sh_stderr(), "\n", 1); }
-    volatile float x = 2.0f; x = x * 1.5f;
-    return x == 3.0f ? 7 : 3;
+    static char cmd[512];
+    char *argv[8], *tape = NULL;
+    int argc = 0, paced = 0, json = 1;
+    if (sh_cmdline(cmd, sizeof cmd) < 0) { err("firmware: no command line\n"); return 2; }
+    for (char *p = cmd; *p && argc < 8;) {
+        while (*p == ' ') *p++ = '\0';
+        if (*p) argv[argc++] = p;
+        while (*p && *p != ' ') p++;
+    }
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--paced")) paced = 1;
+        else if (!strcmp(argv[i], "--text")) json = 0;
+        else tape = argv[i];
+    }
+    if (!tape) { err("usage: firmware [--paced] [--text] TAPE\n"); return 2; }
+    if (bench_open(tape, paced, &bench) != 0) { err("firmware: cannot read the tape\n"); return 2; }
+
+    hal_source_t src;
+    logger_cfg_t cfg;
+    hal_source(&src);
+    logger_cfg_default(&cfg, &src);
+    cfg.t0_s = bench.t0_s;
+    cfg.model = bench.has_model ? &bench.model : NULL;
+    if (logger_init(&logger, &cfg) != 0) { err("firmware: the logger cannot run this source\n"); return 3; }
+
+    static logger_report_t first;
+    uint32_t seen = 0;
+    while (logger_tick(&logger) != LOGGER_DONE)
+        if (logger.reports != seen && seen++ == 0) first = logger.report;
+    if (logger.reports != seen && seen++ == 0) first = logger.report;
+    bench_tick_close();
+    if (!seen) {   /* as replay_run reports a run without an event */
+        first.rate_hz = cfg.rate_hz;
+        first.axes = cfg.axes;
+        first.v0_kmh = cfg.v0_ms * (cs_real)3.6;
+        first.faults = logger.faults;
+        first.fault_kinds = logger.fault_kinds;
+        first.delay_s = logger.delay_s;
+    }
+    report_meta_t meta = { bench.source, bench.t0_s, bench.mass_kg, logger.n, seen };
+    int n = json ? report_json(text, sizeof text, &first, &meta) : report_text(text, sizeof text, &first, &meta);
+    if (n < 0) { err("firmware: report too long\n"); return 4; }
+    sh_write(sh_stdout(), text, (size_t)n);
+
+    const bench_stats_t *st = bench_stats();
+    n = snprintf(text, sizeof text,
+                 "target: ticks %lu counts %lu worst %lu at %lu overruns %lu stack %lu of %lu logger_bytes %lu\n",
+                 (unsigned long)st->ticks, (unsigned long)st->sum,
+                 (unsigned long)st->worst, (unsigned long)st->worst_index, (unsigned long)st->overruns,
+                 (unsigned long)stack_used(), (unsigned long)((uintptr_t)__stack_top - (uintptr_t)__stack_limit),
+                 (unsigned long)sizeof logger);
+    sh_write(sh_stderr(), text, (size_t)n);
+    return 0;
 }

@@ -8,7 +8,8 @@
  *
  *   header  (TAPE_HEADER_BYTES) magic "CSTAPE01", u32 n_samples,
  *           f32 rate_hz, u32 axes, f32 v0_ms, f32 range_g,
- *           f64 t0_s (time of sample 0 in the recording), u32 has_model
+ *           f64 t0_s (time of sample 0 in the recording), u32 has_model,
+ *           f64 mass_kg (0 = unknown), char[128] source name (NUL-padded)
  *   model   (TAPE_MODEL_BYTES, only when has_model) the vehicle model for
  *           the prediction, lpm_model_t field by field (tape_put_model)
  *   samples n_samples x { f32 ax, f32 ay, f32 az, u32 flags }
@@ -23,7 +24,8 @@
 #include "lpm.h"
 
 #define TAPE_MAGIC "CSTAPE01"
-#define TAPE_HEADER_BYTES 40u
+#define TAPE_NAME_BYTES 128u
+#define TAPE_HEADER_BYTES (48u + TAPE_NAME_BYTES)
 #define TAPE_SAMPLE_BYTES 16u
 #define TAPE_ELEM_BYTES (4u + 4u + 32u + 32u + 4u + 4u)
 #define TAPE_MODEL_BYTES (4u + 4u * LPM_MAX_MASS + TAPE_ELEM_BYTES * LPM_MAX_ELEM)

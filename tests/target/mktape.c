@@ -1,0 +1,91 @@
+/* mktape.c - write the bench tape (hal/cortexm/tape.h) the emulated logger
+ * replays:  mktape IN OUT [--v0 KMH] [--mass KG] [--model FILE]
+ *
+ * The samples and the source description go through the host HAL exactly as
+ * in `crashsim-f32 replay` (record_read, hal_host_open with the same
+ * options, hal_source, hal_sample_read), so the tape holds the very float
+ * values the host float build feeds its core. The model (--model) is built
+ * by the same code as `crashsim replay --model`. Errors: message on stderr,
+ * exit 1, no output file (written to OUT.tmp, then renamed).
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "hal.h"
+#include "hal_host.h"
+#include "record.h"
+#include "tape.h"
+#include "predict_model.h"
+
+static int fail(const char *msg, const char *tmp)
+{
+    fprintf(stderr, "mktape: %s\n", msg);
+    if (tmp) remove(tmp);
+    return 1;
+}
+
+int main(int argc, char **argv)
+{
+    const char *in = NULL, *outp = NULL, *model = NULL;
+    double v0 = -1, mass = -1;
+    char err[512], tmp[1024];
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--v0") && i + 1 < argc) v0 = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--mass") && i + 1 < argc) mass = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--model") && i + 1 < argc) model = argv[++i];
+        else if (argv[i][0] == '-') return fail("usage: mktape IN OUT [--v0 KMH] [--mass KG] [--model FILE]", NULL);
+        else if (!in) in = argv[i];
+        else if (!outp) outp = argv[i];
+        else return fail("one IN and one OUT", NULL);
+    }
+    if (!in || !outp) return fail("usage: mktape IN OUT [--v0 KMH] [--mass KG] [--model FILE]", NULL);
+
+    record_t r;
+    if (record_read(&r, in, err, sizeof err) != 0) return fail(err, NULL);
+    if (mass > 0) r.mass_kg = mass;
+    if (v0 > 0) r.v0_kmh = v0;
+    lpm_model_t m;
+    if (model && predict_model_load(model, &m, err, sizeof err) != 0) return fail(err, NULL);
+    /* as replay_run opens the host HAL */
+    hal_host_opts_t ho = {r.v0_kmh > 0 ? r.v0_kmh / 3.6 : 0.0, 0.0, 0, NULL};
+    if (hal_host_open(&r, &ho) != 0) return fail("nothing to replay (no samples)", NULL);
+    hal_source_t src;
+    hal_source(&src);
+
+    snprintf(tmp, sizeof tmp, "%s.tmp", outp);
+    FILE *f = fopen(tmp, "wb");
+    if (!f) return fail("cannot write the output file", NULL);
+    uint8_t h[TAPE_HEADER_BYTES] = {0};
+    memcpy(h, TAPE_MAGIC, 8);
+    tape_put_u32(h + 8, (uint32_t)r.n);
+    tape_put_f32(h + 12, (float)src.rate_hz);
+    tape_put_u32(h + 16, src.axes);
+    tape_put_f32(h + 20, (float)src.v0_ms);
+    tape_put_f32(h + 24, (float)src.range_g);
+    memcpy(h + 28, &r.t0_s, 8);
+    tape_put_u32(h + 36, model != NULL);
+    memcpy(h + 40, &r.mass_kg, 8);
+    size_t nl = strlen(r.name);
+    memcpy(h + 48, r.name, nl < TAPE_NAME_BYTES - 1 ? nl : TAPE_NAME_BYTES - 1);
+    int ok = fwrite(h, 1, sizeof h, f) == sizeof h;
+    if (model) {
+        uint8_t mb[TAPE_MODEL_BYTES];
+        tape_put_model(mb, &m);
+        ok = ok && fwrite(mb, 1, sizeof mb, f) == sizeof mb;
+    }
+    hal_sample_t s;
+    size_t n = 0;
+    while (ok && hal_sample_read(&s)) {
+        uint8_t b[TAPE_SAMPLE_BYTES];
+        for (int i = 0; i < 3; i++) tape_put_f32(b + 4 * i, (float)s.accel_g[i]);
+        tape_put_u32(b + 12, s.flags);
+        ok = fwrite(b, 1, sizeof b, f) == sizeof b;
+        n++;
+    }
+    size_t want = r.n;
+    hal_host_close();
+    record_free(&r);
+    if (fclose(f) != 0 || !ok || n != want) return fail("write failed", tmp);
+    if (rename(tmp, outp) != 0) return fail("cannot rename the output file", tmp);
+    return 0;
+}

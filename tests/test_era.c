@@ -139,6 +139,32 @@ int main(void)
         CHECK_REL(c2, C2, 0.01, "curve fit c2");
     }
 
+    /* ---- Table B.1 from the identified denominator (B.1) ----
+     * The printed table reproduces from B.1's polynomial only with its k1
+     * and c2 columns swapped (dimensionally, B.8 admits no other reading). */
+    {
+        const double den[5] = {1, 97, 3810, 87170, 35718}, mt = 873;
+        /* case, m1 share, then the two printed solutions: k1 k2 c1 c2 */
+        const double tab[2][9] = {
+            {1.0 / 3, 3498.37, 640808, 22989, 9440, 15324.66, 6293.37, 5247, 961212.45},
+            {0.75, 6734.92, 337670.38, 36588.11, 15115.54, 9147, 3778.88, 26939.66, 1350681.54}};
+        for (int c = 0; c < 2; c++) {
+            ss_msd2_t sol[SS_MAX_SOL];
+            double m1 = tab[c][0] * mt;
+            int ns = ss_msd2_solve(m1, mt - m1, den, sol);
+            CHECK(ns == 2, "B.8 on (B.1): two physical solutions (got %d)", ns);
+            for (int i = 0; i < 2 && ns == 2; i++) {
+                const double *t = &tab[c][1 + 4 * i];
+                /* ss_msd2_solve lists the "+" branch of the k2 quadratic first, as the table */
+                const ss_msd2_t *so = &sol[i];
+                CHECK_REL(so->c2, t[0], 0.005, "Table B.1 'k1' is c2");
+                CHECK_REL(so->k2, t[1], 0.005, "Table B.1 k2");
+                CHECK_REL(so->c1, t[2], 0.005, "Table B.1 c1");
+                CHECK_REL(so->k1, t[3], 0.005, "Table B.1 'c2' is k1");
+            }
+        }
+    }
+
     /* ---- building blocks ---- */
     {
         /* SVD of a 3x2 matrix against its hand-worked singular values:

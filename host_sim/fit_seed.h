@@ -1,0 +1,29 @@
+/* fit_seed.h - equation-error starting points for the calibration.
+ *
+ * For fixed breakpoints (x1, x2, v1, v2) the PWLPM contact force
+ *     F = k(x) x + c(v) v
+ * is linear in its eight knot values k1..k4, c1..c4 (F.5: hat functions
+ * over the knots 0, x1, x2, cm and 0, v1, v2, vcal, held beyond). The
+ * measured force is F = -m a, with x and v from integrating the filtered
+ * record (host_sim/pulse.h). Over the contact phase (t = 0 up to the end of
+ * the pulse) a non-negative least-squares fit (host_sim/nnls.h) of the
+ * knot values gives, for every breakpoint pair on a grid, the best linear
+ * model in the "equation error"; the best grid points are excellent starts
+ * for the output-error fit (REFERENCE.md section 6). The hat functions are
+ * evaluated by lpm_pwl_eval itself, so the seed means exactly what the
+ * integrator will do with it.
+ */
+#ifndef FIT_SEED_H
+#define FIT_SEED_H
+
+#include "model.h"
+#include "pulse.h"
+
+/* Up to max_seeds full parameter vectors (m->kind->n_params each, the other
+ * parameters copied from m) into seeds, best equation error first. Applies
+ * to kinds with mass_kg, k1..k4, x1_m, x2_m, cm_m, c1..c4, v1_ms, v2_ms and
+ * vcal_kmh fitted to one channel; returns the number written (0 for other
+ * kinds or when the pulse has no contact phase). */
+int fit_seed_pwl(const model_t *m, const pulse_t *p, double *seeds, int max_seeds);
+
+#endif

@@ -3,7 +3,7 @@
  * Lines starting with '#' before the header are comments; blank lines are
  * skipped. Every row has exactly the header's columns. The interval is fixed:
  * each step must be within 5% of the first (a dropped or doubled sample is a
- * 100% jump), and no sample may drift more than a quarter interval from the
+ * 100% jump), and no sample may drift more than a tenth of an interval from the
  * straight time line t0 + i*dt fitted through the first and last rows.
  */
 #include <stdlib.h>
@@ -43,6 +43,10 @@ static int header(rec_text_t *t, int *ncol, char *err, size_t errlen)
     if (n != 2 && n != 4 && n != 5)
         return rec_fail(err, errlen, t->path, t->line,
                         "missing header: want `time_s,accel_g[,ay_g,az_g[,yaw_dps]]`");
+    double num;
+    if (rec_number(f[0], &num) == 0)
+        return rec_fail(err, errlen, t->path, t->line,
+                        "missing header: the first line is data; want `time_s,accel_g[,ay_g,az_g[,yaw_dps]]`");
     for (int i = 0; i < n; i++)
         if (strcmp(rec_trim(f[i]), columns[i]) != 0)
             return rec_fail(err, errlen, t->path, t->line, "header column %d is `%s`, want `%s`",
@@ -116,7 +120,7 @@ int record_read_csv(record_t *r, const char *path, char *err, size_t errlen)
             if (!*s || (!hdr && *s == '#')) continue;
             if (!hdr) { hdr = 1; continue; }
             double ts = strtod(s, NULL);
-            if (fabs(ts - (t_first + (double)i * r->dt_s)) > 0.25 * r->dt_s) {
+            if (fabs(ts - (t_first + (double)i * r->dt_s)) > 0.1 * r->dt_s) {
                 rec_fail(err, errlen, path, t->line,
                          "time %.9g drifts off the fixed interval %.9g s", ts, r->dt_s);
                 goto out;

@@ -235,8 +235,8 @@ int record_read_mme(record_t *r, const char *path, char *err, size_t errlen)
     mme_chan_t ch[3] = {{0}};
     int rc = -1, idx[3] = {-1, -1, -1};
     if (read_chn(chn, L, err, errlen) != 0) goto out;
-    idx[0] = find_code(L, "10VEHC????????ACX");
-    if (idx[0] < 0) idx[0] = find_code(L, "10????????????ACX");
+    idx[0] = find_code(L, "10VEHC??????ACX");
+    if (idx[0] < 0) idx[0] = find_code(L, "10??????????ACX");
     if (idx[0] < 0) { rec_fail(err, errlen, chn, 0, "no vehicle X acceleration channel (code 10....ACX.)"); goto out; }
     char want[17];
     for (int a = 1; a < 3; a++) {

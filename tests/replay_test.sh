@@ -1,0 +1,77 @@
+#!/bin/sh
+# replay_test - `crashsim replay` from the outside: report keys, overrides,
+# and bad input (exit != 0, "FILE:LINE: what" on stderr, nothing on stdout).
+. tests/cli_lib.sh
+CS=build/crashsim-f32
+EV5=tests/data/nhtsa-10146/v10146.EV5
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+
+# JSON: one line, every key the issue names, plus the ones we promise
+$CS replay $EV5 --json >"$tmp/out.json" 2>"$tmp/err"; rc=$?
+[ $rc -eq 0 ] && pass || flunk "replay --json exit $rc: $(cat "$tmp/err")"
+[ "$(wc -l <"$tmp/out.json")" -eq 1 ] && pass || flunk "JSON is not one line"
+for k in trigger_time_s asi asi_time_s delta_v_kmh max_crush_m t_max_crush_s peak_g asi_class \
+         rebound_kmh faults samples events v0_kmh mass_kg predictions; do
+    grep -q "\"$k\":" "$tmp/out.json" && pass || flunk "JSON key $k missing"
+done
+grep -q '"v0_kmh":57.09' "$tmp/out.json" && pass || flunk "v0 from the EV5 header (57.0900002 in float)"
+grep -q '"mass_kg":1719,' "$tmp/out.json" && pass || flunk "mass from the EV5 header"
+if command -v python3 >/dev/null 2>&1; then
+    python3 -c 'import json,sys; json.load(open(sys.argv[1]))' "$tmp/out.json" && pass || flunk "JSON does not parse"
+fi
+# the curve file names the same test: same report
+$CS replay tests/data/nhtsa-10146/v10146.093 --json >"$tmp/out2.json" 2>/dev/null
+cmp -s "$tmp/out.json" "$tmp/out2.json" && pass || flunk "replay of .093 differs from .EV5"
+
+# text report for the engineer
+$CS replay $EV5 >"$tmp/out.txt" 2>&1
+for w in "ASI" "delta-V" "max crush" "rebound" "peak" "faults" "Logger console"; do
+    grep -q "$w" "$tmp/out.txt" && pass || flunk "text report lacks '$w'"
+done
+
+# overrides
+$CS replay $EV5 --json --v0 50 --mass 1500 >"$tmp/o.json" 2>/dev/null
+grep -q '"v0_kmh":50,' "$tmp/o.json" && pass || flunk "--v0 50 not applied"
+grep -q '"mass_kg":1500,' "$tmp/o.json" && pass || flunk "--mass 1500 not applied"
+expect_status 2 $CS replay $EV5 --v0 fast
+expect_status 2 $CS replay $EV5 --bogus
+expect_status 2 $CS replay
+
+# CSV without impact speed: crush unknown (null) with a note; with --v0 known
+awk -F'\t' 'BEGIN{print "time_s,accel_g"} {print $1 "," $2}' tests/data/nhtsa-10146/v10146.093 >"$tmp/t.csv"
+$CS replay "$tmp/t.csv" --json >"$tmp/c.json" 2>/dev/null
+grep -q '"max_crush_m":null' "$tmp/c.json" && pass || flunk "crush not null without v0"
+grep -q '"t_max_crush_s":null' "$tmp/c.json" && pass || flunk "crush time not null without v0"
+grep -q '"note":"impact speed unknown' "$tmp/c.json" && pass || flunk "no note without v0"
+$CS replay "$tmp/t.csv" >"$tmp/c.txt" 2>/dev/null
+grep -q "max crush      unknown" "$tmp/c.txt" && pass || flunk "text: crush not marked unknown"
+$CS replay "$tmp/t.csv" --json --v0 57.09 --mass 1719 >"$tmp/c2.json" 2>/dev/null
+cmp -s "$tmp/c2.json" "$tmp/out.json" || {
+    # only the source name may differ
+    sed 's/"source":"[^"]*"//' "$tmp/c2.json" >"$tmp/a"; sed 's/"source":"[^"]*"//' "$tmp/out.json" >"$tmp/b"
+    cmp -s "$tmp/a" "$tmp/b"
+} && pass || flunk "CSV copy with --v0/--mass differs from the EV5 replay"
+
+# realtime pacing gives the same report
+head -n 501 "$tmp/t.csv" >"$tmp/short.csv"
+$CS replay "$tmp/short.csv" --json >"$tmp/s1" 2>/dev/null
+$CS replay "$tmp/short.csv" --json --realtime >"$tmp/s2" 2>/dev/null
+cmp -s "$tmp/s1" "$tmp/s2" && pass || flunk "--realtime changes the report"
+
+# bad input: exit != 0, FILE:LINE on stderr, empty stdout
+bad() { # NAME FILE LINE WHAT
+    $CS replay "$2" --json >"$tmp/bo" 2>"$tmp/be"; rc=$?
+    [ $rc -ne 0 ] && pass || flunk "$1: exit 0"
+    [ ! -s "$tmp/bo" ] && pass || flunk "$1: stdout not empty"
+    grep -q "$2:$3: .*$4" "$tmp/be" && pass || flunk "$1: stderr '$(cat "$tmp/be")' lacks '$2:$3: ...$4'"
+}
+printf 'time_s,accel_g\n0,0\n0.0001,0\n0.0002,x\n' >"$tmp/bad1.csv"
+bad "malformed line" "$tmp/bad1.csv" 4 "not a finite number"
+printf 'time_s,accel_g\n0.000,0\n0.001,0\n0.002,0\n0.003,0\n0.005,0\n0.006,0\n' >"$tmp/bad2.csv"
+bad "irregular step" "$tmp/bad2.csv" 6 "irregular time step"
+printf '0,0\n0.001,0\n' >"$tmp/bad3.csv"
+bad "no header" "$tmp/bad3.csv" 1 "missing header"
+$CS replay "$tmp/missing.csv" >"$tmp/bo" 2>"$tmp/be"; rc=$?
+[ $rc -ne 0 ] && [ ! -s "$tmp/bo" ] && grep -q "$tmp/missing.csv" "$tmp/be" && pass || flunk "missing file"
+
+done_checks replay_test

@@ -1,0 +1,58 @@
+/* test_logger_nhtsa - the logger core end to end on NHTSA test 10146 (2018
+ * Camry, 1719 kg, 57.09 km/h into a rigid barrier), through the host HAL.
+ * We do not know the true figures of this test; the bounds come from physics:
+ *  - delta-V: the car stops from 57.09 km/h and rebounds elastically a
+ *    little (a rigid barrier returns some of the structure's elastic energy;
+ *    NCAP rebounds are a few km/h, coefficient of restitution ~0.1), so
+ *    57.09 < dv < 70 km/h and rebound 1..12 km/h.
+ *  - crush: a mid-size car absorbs 216 kJ over 0.5-0.9 m of front structure
+ *    (mean force 240-430 kN, the NCAP range), the car stopping at 50-90 ms
+ *    (a mean deceleration of 18-32 g over the crush).
+ *  - trigger: t = 0 in the file is first contact at the bumper; the pulse
+ *    reaches the rear seat crossmember after the first few centimetres of
+ *    crush, a few ms later (awk: the raw channel first passes -1 g at 4.1 ms),
+ *    so the onset lies in 0..6 ms.
+ *  - peak (CFC 180): more than the mean deceleration v0^2/(2 crush) = 18 g for
+ *    0.7 m, below the 168 g raw spike; NCAP compartment pulses peak 30-70 g.
+ *  - ASI: its 50 ms mean is at least the mean deceleration over the ~100 ms
+ *    crush-and-rebound pulse (dv / 100 ms = 18 g -> ASI >= 1.5) and at most
+ *    the peak's 70 g / 12: 1.5 < ASI < 5, class "above C" (a full frontal at
+ *    57 km/h is no roadside-barrier impact).
+ */
+#include <string.h>
+#include "check.h"
+#include "logger.h"
+#include "replay.h"
+
+int main(void)
+{
+    record_t r;
+    char err[512];
+    static replay_result_t res;
+    if (record_read(&r, "tests/data/nhtsa-10146/v10146.EV5", err, sizeof err) != 0) {
+        printf("FAIL %s\n", err);
+        return check_done("test_logger_nhtsa") | 1;
+    }
+    CHECK(replay_run(&r, NULL, &res, err, sizeof err) == 0, "replay: %s", err);
+    const logger_report_t *p = &res.report;
+    CHECK(res.events == 1, "one event in the recording, got %u", res.events);
+    CHECK(res.samples == r.n, "every sample consumed: %u of %zu", res.samples, r.n);
+    CHECK(p->triggered && p->crush_known, "triggered, v0 known from the header");
+    CHECK(p->trigger_time_s >= 0.0 && p->trigger_time_s <= 0.006, "onset %.4f s, want 0..6 ms", (double)p->trigger_time_s);
+    CHECK(p->delta_v_kmh > 57.09 && p->delta_v_kmh < 70, "delta-V %.2f km/h, want 57.09..70", (double)p->delta_v_kmh);
+    CHECK(p->separated && p->rebound_kmh > 1 && p->rebound_kmh < 12, "rebound %.2f km/h, want 1..12",
+          (double)p->rebound_kmh);
+    CHECK_NEAR(p->delta_v_kmh - p->rebound_kmh, 57.09, 0.01, "dv - rebound = v0 (kinematic identity at separation)");
+    CHECK(p->max_crush_m > 0.5 && p->max_crush_m < 0.9, "crush %.3f m, want 0.5..0.9", (double)p->max_crush_m);
+    CHECK(p->t_max_crush_s > 0.05 && p->t_max_crush_s < 0.09, "t crush %.4f s, want 0.05..0.09",
+          (double)p->t_max_crush_s);
+    CHECK(p->peak_g < -18 && p->peak_g > -90, "peak %.1f g, want -90..-18", (double)p->peak_g);
+    CHECK(p->asi > 1.5 && p->asi < 5, "ASI %.3f, want 1.5..5", (double)p->asi);
+    CHECK(strcmp(p->asi_class, "above C") == 0, "class %s", p->asi_class);
+    CHECK(p->asi_time_s > p->trigger_time_s && p->asi_time_s < 0.1, "ASI window starts inside the pulse: %.4f s",
+          (double)p->asi_time_s);
+    CHECK(p->faults == 0, "clean channel: %u faults", p->faults);
+    CHECK(res.record_ok, "event record stored and read back");
+    record_free(&r);
+    return check_done("test_logger_nhtsa");
+}

@@ -1,0 +1,296 @@
+/* test_record - the record readers against independent references.
+ *
+ * NHTSA 10146: numbers read from the shipped files with awk, not with our
+ * reader:
+ *   awk -F'\t' '{s+=$2; if($2<m){m=$2;mi=NR-1}} NR==1001{v=$2}
+ *     END{printf "%.6f %.6f %d %s %s %d\n",s,m,mi,v,$2,NR}' v10146.093
+ *   -> sum -18169.442768, min -168.427994 at index 1045, sample 1000 is
+ *      61.040401, last -0.204469, 3500 rows
+ * and from the header by eye: VEHTWT 1719 kg, CLSSPD 57.09 km/h, NFP -500,
+ * DELT 100 us. CSV and ISO-MME files are written here with known values.
+ * Every error case checks: return -1, "FILE:LINE:" of the offending line in
+ * the message, and an empty record (no partial data).
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include "check.h"
+#include "record.h"
+
+static char dir[64];
+
+static const char *put_file(const char *name, const char *text)
+{
+    static char path[8][256];
+    static int k;
+    char *p = path[k++ % 8];
+    snprintf(p, 256, "%s/%s", dir, name);
+    FILE *f = fopen(p, "w");
+    fputs(text, f);
+    fclose(f);
+    return p;
+}
+
+static int empty(const record_t *r)
+{
+    for (int c = 0; c < REC_CHANNELS; c++)
+        if (r->ch[c]) return 0;
+    return r->n == 0;
+}
+
+/* Reading `path` must fail naming `named:line:` (line 0: the whole file,
+ * `named: `; line -1: any line) and saying `what`. */
+static void expect_error_in(const char *path, const char *named, long line, const char *what)
+{
+    record_t r;
+    char err[512], want[300];
+    int rc = record_read(&r, path, err, sizeof err);
+    CHECK(rc == -1, "%s: rc %d, want -1 (%s)", path, rc, what);
+    if (line > 0) snprintf(want, sizeof want, "%s:%ld: ", named, line);
+    else if (line == 0) snprintf(want, sizeof want, "%s: ", named);
+    else snprintf(want, sizeof want, "%s:", named);
+    CHECK(strncmp(err, want, strlen(want)) == 0, "error '%s' should start with '%s'", err, want);
+    if (line < 0) {
+        char *end;
+        long l = strtol(err + strlen(want), &end, 10);
+        CHECK(l > 0 && *end == ':', "error '%s' should name a line", err);
+    }
+    CHECK(strstr(err, what) != NULL, "error '%s' should say '%s'", err, what);
+    CHECK(empty(&r), "%s: partial record kept after an error", path);
+    record_free(&r);
+}
+
+static void expect_error(const char *path, long line, const char *what)
+{
+    expect_error_in(path, path, line, what);
+}
+
+static void nhtsa(const char *path)
+{
+    record_t r;
+    char err[512];
+    int rc = record_read(&r, path, err, sizeof err);
+    CHECK(rc == 0, "read %s: %s", path, err);
+    if (rc) return;
+    CHECK(r.n == 3500, "%s: %zu samples, awk counts 3500", path, r.n);
+    CHECK(r.axes == 1, "one axis");
+    CHECK_NEAR(r.dt_s, 100e-6, 1e-15, "DELT 100 us");
+    CHECK_NEAR(r.t0_s, -0.05, 1e-12, "t0 = NFP * DELT");
+    CHECK_NEAR(r.mass_kg, 1719, 0, "VEHTWT");
+    CHECK_NEAR(r.v0_kmh, 57.09, 1e-12, "CLSSPD");
+    if (r.n != 3500) { record_free(&r); return; }
+    double s = 0, m = 0;
+    size_t mi = 0;
+    for (size_t i = 0; i < r.n; i++) {
+        s += r.ch[REC_AX][i];
+        if (r.ch[REC_AX][i] < m) { m = r.ch[REC_AX][i]; mi = i; }
+    }
+    CHECK_NEAR(s, -18169.442768, 1e-5, "sum of the curve (awk)");
+    CHECK_NEAR(m, -168.427994, 1e-9, "minimum (awk)");
+    CHECK(mi == 1045, "minimum at index %zu, awk 1045", mi);
+    CHECK_NEAR(r.ch[REC_AX][0], 0.114681, 1e-12, "first sample");
+    CHECK_NEAR(r.ch[REC_AX][1000], 61.040401, 1e-12, "sample 1000 (awk)");
+    CHECK_NEAR(r.ch[REC_AX][3499], -0.204469, 1e-12, "last sample (awk)");
+    CHECK_NEAR(record_time(&r, 500), 0.0, 1e-12, "t = 0 at sample 500 (NFP = -500)");
+    CHECK(record_index(&r, 0.0) == 500, "record_index(0) = 500");
+    CHECK(strstr(r.name, "CAMRY") != NULL, "name from TEST: '%s'", r.name);
+    record_free(&r);
+}
+
+/* A copy of the shipped EV5 header with one line replaced, beside `curve`. */
+static const char *ev5_variant(const char *stem, const char *from, const char *to, const char *curve_text)
+{
+    FILE *f = fopen("tests/data/nhtsa-10146/v10146.EV5", "r");
+    static char text[16384];
+    size_t n = fread(text, 1, sizeof text - 1, f);
+    fclose(f);
+    text[n] = 0;
+    char out[16384];
+    char *p = strstr(text, from);
+    if (p) {
+        size_t k = (size_t)(p - text);
+        snprintf(out, sizeof out, "%.*s%s%s", (int)k, text, to, p + strlen(from));
+    } else {
+        snprintf(out, sizeof out, "%s", text);
+    }
+    char name[64];
+    snprintf(name, sizeof name, "%s.093", stem);
+    put_file(name, curve_text);
+    snprintf(name, sizeof name, "%s.EV5", stem);
+    return put_file(name, out);
+}
+
+static char *curve(int n, double t0, double dt, int skip)
+{
+    static char buf[65536];
+    size_t k = 0;
+    for (int i = 0; i < n; i++) {
+        if (i == skip) continue;
+        k += (size_t)snprintf(buf + k, sizeof buf - k, "%.6f\t%.6f\n", t0 + i * dt, -0.5 * i);
+    }
+    return buf;
+}
+
+static const char *curve_of(const char *stem)
+{
+    static char p[4][256];
+    static int k;
+    char *q = p[k++ % 4];
+    snprintf(q, 256, "%s/%s.093", dir, stem);
+    return q;
+}
+
+static void ev5_errors(void)
+{
+    const char *row = "1|93|AC|NA|FLLR|XG|SEC|G'S|2800|MFG: PCB MODEL: 3641A122KG SN: PCB842|12/APR/2017|800|21|57.09|-500|2999|100|AM|P|LEFT REAR SEAT CROSSMEMBER X";
+    char fixed[512];
+    /* A small consistent pair first (NFP 0..19, DELT 100 us): must read. */
+    snprintf(fixed, sizeof fixed, "1|93|AC|NA|FLLR|XG|SEC|G'S|2800|X|X|800|21|57.09|0|19|100|AM|P|SMALL");
+    const char *ok = ev5_variant("ok", row, fixed, curve(20, 0, 1e-4, -1));
+    record_t r;
+    char err[512];
+    CHECK(record_read(&r, ok, err, sizeof err) == 0, "small EV5 pair: %s", err);
+    CHECK(r.n == 20 && fabs(r.ch[REC_AX][19] + 9.5) < 1e-12, "small EV5 values");
+    record_free(&r);
+
+    snprintf(fixed, sizeof fixed, "1|93|AC|NA|FLLR|XG|SEC|FT/S2|2800|X|X|800|21|57.09|0|19|100|AM|P|SMALL");
+    expect_error(ev5_variant("units", row, fixed, curve(20, 0, 1e-4, -1)), 21, "unknown units");
+    snprintf(fixed, sizeof fixed, "1|93|AC|NA|FLLR|XG|SEC|G'S|2800|X|X|800|21|57.09|0|24|100|AM|P|SMALL");
+    expect_error_in(ev5_variant("count", row, fixed, curve(20, 0, 1e-4, -1)), curve_of("count"), 20, "NLP");
+    snprintf(fixed, sizeof fixed, "1|93|AC|NA|FLLR|XG|SEC|G'S|2800|X|X|800|21|57.09|0|19|50|AM|P|SMALL");
+    expect_error_in(ev5_variant("delt", row, fixed, curve(20, 0, 1e-4, -1)), curve_of("delt"), 2, "irregular time step");
+    snprintf(fixed, sizeof fixed, "1|93|AC|NA|FLLR|XG|SEC|G'S|2800|X|X|800|21|57.09|0|19|100|AM|P|SMALL");
+    expect_error_in(ev5_variant("gap", row, fixed, curve(21, 0, 1e-4, 7)), curve_of("gap"), 8, "irregular time step");
+    expect_error_in(ev5_variant("nan", row, fixed, "0.0\t1\n0.0001\tnan\n"), curve_of("nan"), 2, "not a finite number");
+    snprintf(fixed, sizeof fixed, "1|93|AC|NA|FLLR|XG|SEC|G'S|2800|X|X|800|21|57.09|zero|19|100|AM|P|SMALL");
+    expect_error(ev5_variant("nfp", row, fixed, curve(20, 0, 1e-4, -1)), 21, "NFP");
+    expect_error(ev5_variant("noend", "----- END -----", "", curve(20, 0, 1e-4, -1)), 22, "END");
+    /* the curve file given, its header missing */
+    expect_error(put_file("lonely.093", curve(20, 0, 1e-4, -1)), 0, "header");
+}
+
+static void csv(void)
+{
+    record_t r;
+    char err[512];
+    const char *p = put_file("one.csv", "# comment\ntime_s,accel_g\n-0.002,0\n-0.001,0.5\n0,1\n0.001,-2\n0.002,-4\n"
+                                       "0.003,-8\n0.004,-16\n0.005,-8\n0.006,-4\n0.007,0\n");
+    CHECK(record_read(&r, p, err, sizeof err) == 0, "one.csv: %s", err);
+    CHECK(r.n == 10 && r.axes == 1, "one.csv: %zu samples, %d axes", r.n, r.axes);
+    CHECK_NEAR(r.dt_s, 0.001, 1e-15, "CSV interval");
+    CHECK_NEAR(r.t0_s, -0.002, 1e-15, "CSV t0");
+    CHECK(r.ch[REC_AX] && r.ch[REC_AX][6] == -16.0 && !r.ch[REC_AY], "CSV values");
+    CHECK(r.mass_kg == 0 && r.v0_kmh == 0, "CSV has no mass or speed");
+    record_free(&r);
+
+    char text[4096] = "time_s,accel_g,ay_g,az_g,yaw_dps\r\n";
+    for (int i = 0; i < 12; i++) {
+        size_t k = strlen(text);
+        snprintf(text + k, sizeof text - k, "%.4f,%d,%d,%d,%d\r\n", 1e-4 * i, -i, 2 * i, 3 * i, 4 * i);
+    }
+    p = put_file("three.csv", text);
+    CHECK(record_read(&r, p, err, sizeof err) == 0, "three.csv: %s", err);
+    CHECK(r.n == 12 && r.axes == 3, "three.csv: %zu samples, %d axes", r.n, r.axes);
+    CHECK(r.ch[REC_AY][11] == 22 && r.ch[REC_AZ][11] == 33 && r.ch[REC_YAW][11] == 44, "three axes and yaw");
+    record_free(&r);
+
+    const char *rows = "0,0\n0.001,0\n0.002,0\n0.003,0\n0.004,0\n0.005,0\n0.006,0\n0.007,0\n0.008,0\n0.009,0\n";
+    char t2[4096];
+    expect_error(put_file("nohdr.csv", rows), 1, "missing header");
+    expect_error(put_file("empty.csv", ""), 0, "missing header");
+    expect_error(put_file("badhdr.csv", "time,accel\n0,0\n"), 1, "header column 1");
+    snprintf(t2, sizeof t2, "time_s,accel_g\n0,0\n0.001,abc\n%s", rows);
+    expect_error(put_file("nonnum.csv", t2), 3, "not a finite number");
+    snprintf(t2, sizeof t2, "time_s,accel_g\n0,0\n0.001,nan\n");
+    expect_error(put_file("nan.csv", t2), 3, "not a finite number");
+    snprintf(t2, sizeof t2, "time_s,accel_g\n0,0\n0.001,inf\n");
+    expect_error(put_file("inf.csv", t2), 3, "not a finite number");
+    expect_error(put_file("fields.csv", "time_s,accel_g\n0,0\n0.001,1,2\n"), 3, "3 fields");
+    expect_error(put_file("irregular.csv", "time_s,accel_g\n0,0\n0.001,0\n0.002,0\n0.004,0\n0.005,0\n"), 5,
+                 "irregular time step");
+    expect_error(put_file("back.csv", "time_s,accel_g\n0,0\n-0.001,0\n"), 3, "does not increase");
+    expect_error(put_file("few.csv", "time_s,accel_g\n0,0\n0.001,0\n0.002,0\n"), 4, "need at least");
+    /* drift: steps growing by 0.1% each stay within 5% of the first for 40
+     * steps, but the times bow 0.2 intervals off the straight line */
+    char t3[4096] = "time_s,accel_g\n0,0\n";
+    double t = 0;
+    for (int i = 0; i < 40; i++) {
+        t += 0.001 * (1 + 0.001 * i);
+        size_t k = strlen(t3);
+        snprintf(t3 + k, sizeof t3 - k, "%.6f,0\n", t);
+    }
+    expect_error(put_file("drift.csv", t3), -1, "drifts");
+    expect_error("/nonexistent/file.csv", 0, "cannot open");
+}
+
+static void mme(void)
+{
+    char path[256];
+    snprintf(path, sizeof path, "%s/T1", dir);
+    mkdir(path, 0755);
+    snprintf(path, sizeof path, "%s/T1/Channel", dir);
+    mkdir(path, 0755);
+    put_file("T1/T1.mme", "Data format edition number  :1.6\nLaboratory test ref. number :T1\n"
+                          "Mass test object 1          :1500\nVelocity test object 1      :15.0\n");
+    put_file("T1/Channel/T1.chn", "Instrumentation standard    :ISO 6487\nNumber of channels          :4\n"
+                                  "Name of channel 001         :11HEAD0000H3ACXP / head\n"
+                                  "Name of channel 002         :10VEHCCG0000ACXP\n"
+                                  "Name of channel 003         :10VEHCCG0000ACYP / y\n"
+                                  "Name of channel 004         :10VEHCCG0000ACZP / z\n");
+    const char *head = "Name of the channel         :test\nLaboratory channel code     :NOVALUE\n"
+                       "Unit                        :%s\nSampling interval           :0.0001\n"
+                       "Time of first sample        :-0.001\nNumber of samples           :12\n";
+    for (int c = 1; c <= 4; c++) {
+        char text[2048], name[64];
+        size_t k = (size_t)snprintf(text, sizeof text, head, c == 2 ? "m/s**2" : "g");
+        for (int i = 0; i < 12; i++) k += (size_t)snprintf(text + k, sizeof text - k, "%.17g\n",
+                                                             c == 2 ? -9.80665 * i : (double)(c * 100 + i));
+        snprintf(name, sizeof name, "T1/Channel/T1.%03d", c);
+        put_file(name, text);
+    }
+    record_t r;
+    char err[512];
+    snprintf(path, sizeof path, "%s/T1", dir);
+    CHECK(record_read(&r, path, err, sizeof err) == 0, "ISO-MME folder: %s", err);
+    CHECK(r.n == 12 && r.axes == 3, "MME: %zu samples, %d axes", r.n, r.axes);
+    if (r.n == 12 && r.axes == 3) {
+        CHECK_NEAR(r.ch[REC_AX][5], -5.0, 1e-12, "m/s**2 converted to g (vehicle X, not the head)");
+        CHECK_NEAR(r.ch[REC_AY][5], 305, 0, "vehicle Y channel");
+        CHECK_NEAR(r.ch[REC_AZ][5], 405, 0, "vehicle Z channel");
+    }
+    CHECK_NEAR(r.dt_s, 1e-4, 1e-15, "MME interval");
+    CHECK_NEAR(r.t0_s, -0.001, 1e-15, "MME first sample");
+    CHECK_NEAR(r.mass_kg, 1500, 0, "MME mass");
+    CHECK_NEAR(r.v0_kmh, 54.0, 1e-9, "MME velocity 15 m/s = 54 km/h");
+    record_free(&r);
+    snprintf(path, sizeof path, "%s/T1/T1.mme", dir);
+    CHECK(record_read(&r, path, err, sizeof err) == 0, "ISO-MME .mme file: %s", err);
+    record_free(&r);
+    char text[2048];
+    size_t k = (size_t)snprintf(text, sizeof text, head, "furlong/fortnight");
+    for (int i = 0; i < 12; i++) k += (size_t)snprintf(text + k, sizeof text - k, "0\n");
+    const char *bad = put_file("T1/Channel/T1.002", text);
+    snprintf(path, sizeof path, "%s/T1", dir);
+    record_t r2;
+    CHECK(record_read(&r2, path, err, sizeof err) == -1, "MME unknown unit fails");
+    char want[300];
+    snprintf(want, sizeof want, "%s:3: unknown acceleration unit", bad);
+    CHECK(strstr(err, want) != NULL, "MME error '%s' names %s", err, want);
+    CHECK(empty(&r2), "MME: no partial record");
+}
+
+int main(void)
+{
+    snprintf(dir, sizeof dir, "/tmp/test_record.XXXXXX");
+    if (!mkdtemp(dir)) return 1;
+    nhtsa("tests/data/nhtsa-10146/v10146.EV5");
+    nhtsa("tests/data/nhtsa-10146/v10146.093");
+    ev5_errors();
+    csv();
+    mme();
+    char cmd[128];
+    snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
+    if (system(cmd) != 0) printf("note: could not remove %s\n", dir);
+    return check_done("test_record");
+}

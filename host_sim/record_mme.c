@@ -3,7 +3,8 @@
  * Layout: TEST/TEST.mme, TEST/Channel/TEST.chn, TEST/Channel/TEST.001 ...
  * Header lines are a key padded to 28 characters, then `:value` (split at
  * the first colon; NOVALUE = missing). The .mme gives `Mass test object 1`
- * (kg) and `Velocity test object 1` (m/s, SI like every ISO-MME quantity).
+ * (kg) and `Velocity test object 1` (m/s, SI like every ISO-MME quantity;
+ * a "km/h" after the number is honoured).
  * The .chn lists `Name of channel NNN :CODE / description`; a channel code
  * has 16 characters: test object (1), position (1), main location (4), three
  * fine locations (2 each), physical dimension (2), direction (1), filter class
@@ -208,6 +209,26 @@ out:
     return rc;
 }
 
+/* A header quantity: a number, optionally followed by its unit. Mass in kg
+ * ("kg" allowed); speed (speed = 1) in m/s by default, "km/h" accepted;
+ * returned in kg or km/h. -1 when missing or the unit is unknown. */
+static int quantity(char *val, double *out, int speed)
+{
+    char *end;
+    double v = strtod(val, &end);
+    if (end == val || rec_same(val, "NOVALUE")) return -1;
+    char *unit = rec_trim(end);
+    if (!speed) {
+        if (*unit && !rec_same(unit, "kg")) return -1;
+        *out = v;
+        return 0;
+    }
+    if (!*unit || rec_same(unit, "m/s")) *out = v * 3.6;
+    else if (rec_same(unit, "km/h")) *out = v;
+    else return -1;
+    return 0;
+}
+
 int record_read_mme(record_t *r, const char *path, char *err, size_t errlen)
 {
     char mme[1100], dir[1024], stem[256], chn[1400], cpath[1400], val[256];
@@ -255,10 +276,10 @@ int record_read_mme(record_t *r, const char *path, char *err, size_t errlen)
         }
     }
     double d;
-    if (file_value(mme, "Mass test object 1", val, sizeof val, err, errlen) == 0 && rec_number(val, &d) == 0 && d > 0)
+    if (file_value(mme, "Mass test object 1", val, sizeof val, err, errlen) == 0 && quantity(val, &d, 0) == 0 && d > 0)
         r->mass_kg = d;
-    if (file_value(mme, "Velocity test object 1", val, sizeof val, err, errlen) == 0 && rec_number(val, &d) == 0 && d > 0)
-        r->v0_kmh = d * 3.6;
+    if (file_value(mme, "Velocity test object 1", val, sizeof val, err, errlen) == 0 && quantity(val, &d, 1) == 0 && d > 0)
+        r->v0_kmh = d;
     if (err && errlen) err[0] = 0;
     r->n = ch[0].n;
     r->dt_s = ch[0].dt;

@@ -232,7 +232,7 @@ static void mme(void)
     snprintf(path, sizeof path, "%s/T1/Channel", dir);
     mkdir(path, 0755);
     put_file("T1/T1.mme", "Data format edition number  :1.6\nLaboratory test ref. number :T1\n"
-                          "Mass test object 1          :1500\nVelocity test object 1      :15.0\n");
+                          "Mass test object 1          :1500 kg\nVelocity test object 1      :15.0\n");
     put_file("T1/Channel/T1.chn", "Instrumentation standard    :ISO 6487\nNumber of channels          :4\n"
                                   "Name of channel 001         :11HEAD0000H3ACXP / head\n"
                                   "Name of channel 002         :10VEHCCG0000ACXP\n"

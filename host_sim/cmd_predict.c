@@ -33,7 +33,10 @@ static int parse_speeds(const char *s, double *v)
         }
         v[n++] = x;
         s = *end ? end + 1 : end;
-        if (*end && !*s) return -1;
+        if (*end && !*s) {
+            fprintf(stderr, "crashsim predict: --v0: bad speed list (trailing comma)\n");
+            return -1;
+        }
     }
     return n;
 }

@@ -1,15 +1,18 @@
-/* cmd_replay.c - `crashsim replay FILE [--json] [--mass KG] [--v0 KMH] [--realtime]`:
- * the firmware logger core run over a recording through the host HAL. */
+/* cmd_replay.c - `crashsim replay FILE [--json] [--mass KG] [--v0 KMH] [--realtime]
+ * [--model FILE]`: the firmware logger core run over a recording through the
+ * host HAL; --model gives the logger a vehicle model to predict with
+ * (firmware/predict.h; the report's `predictions`). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "cmd.h"
 #include "hal_host.h"
 #include "replay.h"
+#include "predict_model.h"
 
 static int usage(void)
 {
-    fprintf(stderr, "usage: crashsim replay FILE [--json] [--mass KG] [--v0 KMH] [--realtime]\n"
+    fprintf(stderr, "usage: crashsim replay FILE [--json] [--mass KG] [--v0 KMH] [--realtime] [--model FILE]\n"
                     "  FILE: CSV (time_s,accel_g[,ay_g,az_g]), NHTSA .EV5/.NNN, ISO-MME folder or .mme\n");
     return 2;
 }
@@ -26,14 +29,21 @@ static int number_arg(const char *opt, const char *s, double lo, double hi, doub
     return 0;
 }
 
+/* --model: the logger predicts with this model (PREDICT HOOK, target issue) */
+static void set_model(logger_cfg_t *cfg, void *ctx) { cfg->model = ctx; }
+
 int cmd_replay(int argc, char **argv)
 {
-    const char *path = NULL;
+    const char *path = NULL, *model_path = NULL;
     int json = 0, realtime = 0;
     double mass = -1, v0 = -1;
     for (int i = 0; i < argc; i++) {
         if (!strcmp(argv[i], "--json")) json = 1;
         else if (!strcmp(argv[i], "--realtime")) realtime = 1;
+        else if (!strcmp(argv[i], "--model")) {
+            if (i + 1 >= argc) { fprintf(stderr, "crashsim replay: --model needs a model file\n"); return 2; }
+            model_path = argv[++i];
+        }
         else if (!strcmp(argv[i], "--mass")) {
             if (number_arg("--mass", i + 1 < argc ? argv[++i] : NULL, 1, 1e6, &mass)) return 2;
         } else if (!strcmp(argv[i], "--v0")) {
@@ -55,6 +65,11 @@ int cmd_replay(int argc, char **argv)
 
     record_t rec;
     char err[512];
+    static lpm_model_t model;
+    if (model_path && predict_model_load(model_path, &model, err, sizeof err) != 0) {
+        fprintf(stderr, "crashsim replay: %s\n", err);
+        return 1;
+    }
     if (record_read(&rec, path, err, sizeof err) != 0) {
         fprintf(stderr, "crashsim replay: %s\n", err);
         return 1;
@@ -63,6 +78,7 @@ int cmd_replay(int argc, char **argv)
     if (v0 > 0) rec.v0_kmh = v0;
     replay_opts_t opt = {0};
     opt.realtime = realtime;
+    if (model_path) { opt.customize = set_model; opt.ctx = &model; }
     static replay_result_t res;
     if (replay_run(&rec, &opt, &res, err, sizeof err) != 0) {
         fprintf(stderr, "crashsim replay: %s\n", err);

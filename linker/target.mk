@@ -68,3 +68,7 @@ $(TGT)/mktape: tests/target/mktape.c hal/cortexm/tape.c hal/cortexm/tape.h $(LIB
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(TGT_HOSTFLAGS) -o $@ tests/target/mktape.c hal/cortexm/tape.c $(LIB32) $(LDLIBS)
 test: $(TGT)/mktape
+$(TGT)/pulse: tests/target/pulse.c $(LIB64)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(TGT_HOSTFLAGS) -DCS_REAL_DOUBLE -o $@ tests/target/pulse.c $(LIB64) $(LDLIBS)
+test: $(TGT)/pulse

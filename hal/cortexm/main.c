@@ -11,7 +11,8 @@
  * tick and its sample, pacing overruns, stack high-water mark.
  * Exit status (QEMU's): 0 = the run completed and the report was written,
  * 2 = bad command line or tape, 3 = the logger refused the configuration,
- * 4 = the report did not fit, 128+n = fault n (startup.c).
+ * 4 = the report did not fit, 128+n = fault n (startup.c; --fault executes
+ * an undefined instruction to show it: HardFault, 131).
  */
 #include <stdio.h>
 #include <string.h>
@@ -51,9 +52,10 @@ int main(void)
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--paced")) paced = 1;
         else if (!strcmp(argv[i], "--text")) json = 0;
+        else if (!strcmp(argv[i], "--fault")) __asm__ volatile("udf #0");  /* test: faults end the run */
         else tape = argv[i];
     }
-    if (!tape) { err("usage: firmware [--paced] [--text] TAPE\n"); return 2; }
+    if (!tape) { err("usage: firmware [--paced] [--text] [--fault] TAPE\n"); return 2; }
     if (bench_open(tape, paced, &bench) != 0) { err("firmware: cannot read the tape\n"); return 2; }
 
     hal_source_t src;

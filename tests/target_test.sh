@@ -1,0 +1,160 @@
+#!/bin/sh
+# target_test.sh - the firmware image on its emulated target (issue 6).
+#
+# The Cortex-M4F image (make firmware) runs under qemu-system-arm (board
+# mps2-an386) on the shipped NHTSA recording and on synthetic pulses (one
+# axis, three axes, the pulse of a known vehicle model), and is compared with
+#   - the host float build (build/crashsim-f32 replay --json, same input):
+#     the whole JSON report must be the same bytes. Every number in it is
+#     printed with %.9g, which round-trips a float, so equal bytes = trigger,
+#     class, ASI, delta-V, crush (and everything else) equal bit for bit.
+#   - the host double analysis (build/crashsim replay --json): the same
+#     trigger sample, the same severity class, and ASI, delta-V, crush and
+#     predicted crush within REL = 1e-4 relative. Why 1e-4: float carries
+#     6e-8 relative; the causal CFC 180 cascade (poles near 0.93 at 10 kHz)
+#     amplifies its rounding about tenfold and the trapezoid integrals add up
+#     ~10^3 rounded terms, a worst case of ~5e-5 (measured: ~1e-6).
+# Then the image's own guarantees: exit status says whether the run completed
+# (missing tape, fault, timeout), paced run without overrun, no heap (a
+# probe that calls malloc must not link), the stack check, the worst tick
+# independent of the record length, and the on-logger prediction against
+# the truth of a known model and on the NHTSA test with a model of another
+# car (thesis Table F.1).
+. tests/cli_lib.sh
+T=build/target
+W=$(mktemp -d); trap 'rm -rf "$W"' EXIT
+REL=1e-4
+
+if ! command -v qemu-system-arm >/dev/null 2>&1; then
+    echo "target_test: qemu-system-arm missing, installing it"
+    { apt-get update -qq && apt-get install -y --no-install-recommends qemu-system-arm; } >"$W/apt.log" 2>&1 ||
+        tail -5 "$W/apt.log"
+fi
+if ! command -v qemu-system-arm >/dev/null 2>&1; then
+    flunk "qemu-system-arm is not installed and could not be installed: no target test ran"
+    done_checks target_test; exit 1
+fi
+pass
+for f in $T/firmware.elf $T/mktape $T/pulse build/crashsim build/crashsim-f32; do
+    [ -x "$f" ] || [ -f "$f" ] && pass || { flunk "missing $f (make firmware all)"; done_checks target_test; exit 1; }
+done
+
+# field KEY FILE: the first value of "KEY" in a one-line JSON object
+field() { awk -v k="\"$1\":" '{ i = index($0, k); if (!i) exit; v = substr($0, i + length(k)); sub(/[,}].*/, "", v); gsub(/"/, "", v); print v; exit }' "$2"; }
+rel_ok() { awk -v a="$1" -v b="$2" -v r="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; m = b < 0 ? -b : b; exit !(d <= r * m + 1e-12) }'; }
+
+# case NAME INPUT [replay options]: tape, target run, host f32 and f64 runs
+case_run() {
+    name=$1; in=$2; shift 2
+    $T/mktape "$in" "$W/$name.tape" "$@" || { flunk "$name: mktape failed"; return 1; }
+    sh tests/target/run.sh "$W/$name.tape" >"$W/$name.t" 2>"$W/$name.err"
+    rc=$?
+    [ $rc -eq 0 ] && pass || { flunk "$name: target run exit $rc: $(tail -2 "$W/$name.err")"; return 1; }
+    build/crashsim-f32 replay --json "$in" "$@" >"$W/$name.f" 2>/dev/null
+    build/crashsim replay --json "$in" "$@" >"$W/$name.d" 2>/dev/null
+    grep -q '"triggered":true' "$W/$name.t" && pass || flunk "$name: no event on the target"
+    cmp -s "$W/$name.t" "$W/$name.f" && pass || { flunk "$name: target JSON differs from crashsim-f32:"; diff "$W/$name.t" "$W/$name.f" | head -4; }
+    for k in trigger_time_s asi_class asi delta_v_kmh max_crush_m; do
+        [ "$(field $k "$W/$name.t")" = "$(field $k "$W/$name.f")" ] && pass ||
+            flunk "$name: $k target $(field $k "$W/$name.t") vs host float $(field $k "$W/$name.f")"
+    done
+    rate=$(field rate_hz "$W/$name.d")
+    awk -v a="$(field trigger_time_s "$W/$name.t")" -v b="$(field trigger_time_s "$W/$name.d")" -v r="$rate" \
+        'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 0.5 / r) }' && pass ||
+        flunk "$name: trigger sample differs from the double analysis"
+    [ "$(field asi_class "$W/$name.t")" = "$(field asi_class "$W/$name.d")" ] && pass || flunk "$name: class differs from double"
+    for k in asi delta_v_kmh max_crush_m; do
+        rel_ok "$(field $k "$W/$name.t")" "$(field $k "$W/$name.d")" $REL && pass ||
+            flunk "$name: $k float $(field $k "$W/$name.t") vs double $(field $k "$W/$name.d") beyond $REL"
+    done
+    echo "  $name: trigger $(field trigger_time_s "$W/$name.t") s, ASI $(field asi "$W/$name.t") ($(field asi_class "$W/$name.t")), dv $(field delta_v_kmh "$W/$name.t") km/h, crush $(field max_crush_m "$W/$name.t") m; $(tail -1 "$W/$name.err")"
+}
+
+# predictions of a JSON report, one per line: at_s max_crush_m t_max_crush_s asi
+preds() { sed -e 's/.*"predictions":\[//' -e 's/\].*//' -e 's/},{/\n/g' "$1" | sed -e 's/[{}"a-z_]*://g' -e 's/[{}]//g' -e 's/,/ /g'; }
+
+N=tests/data/nhtsa-10146/v10146.EV5
+$T/pulse halfsine "$W/half.csv" 25 0.080 && $T/pulse three "$W/three.csv" &&
+    $T/pulse model tests/target/synth.model 56 "$W/model.csv" >"$W/truth" && pass || flunk "pulse generator"
+case_run nhtsa $N
+case_run half "$W/half.csv" --v0 50
+case_run three "$W/three.csv" --v0 50
+[ "$(field axes "$W/three.t")" = 3 ] && pass || flunk "three-axis case ran with $(field axes "$W/three.t") axes"
+case_run model "$W/model.csv" --v0 56 --model tests/target/synth.model
+case_run nhtsa_f1 $N --model tests/target/f1.model
+
+# the comparison can fail: another input's report is not accepted
+cmp -s "$W/half.t" "$W/three.f" && flunk "comparison cannot tell two inputs apart" || pass
+
+# predictions: host double within REL of the float ones
+preds "$W/model.t" >"$W/pt"; preds "$W/model.d" >"$W/pd"
+[ "$(wc -l <"$W/pt")" -eq 3 ] && pass || flunk "model: $(wc -l <"$W/pt") predictions, want 3"
+paste "$W/pt" "$W/pd" | while read a c t s a2 c2 t2 s2; do
+    rel_ok "$c" "$c2" $REL && rel_ok "$s" "$s2" $REL || echo bad
+done | grep -q bad && flunk "predictions: float vs double beyond $REL" || pass
+# against the truth of the model that made the pulse (tests/target/pulse.c:
+# 1 us integration, brute-force ASI). Tolerances: the predictor's own step
+# error is ~0.2 % (tests/test_predict.c); the logger's measured state adds
+# its kinematics error (its measured crush of this pulse is itself ~1.5 %
+# high: onset on the filtered signal). 1.5 % crush, 1 ms, 2 % ASI.
+read _ tc _ tt _ ta <"$W/truth"
+i=0
+while read at c t s; do
+    i=$((i + 1))
+    rel_ok "$c" "$tc" 0.015 && rel_ok "$s" "$ta" 0.02 &&
+        awk -v a="$t" -v b="$tt" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 0.001) }' && pass ||
+        flunk "prediction at $at s: crush $c / $tc, time $t / $tt, ASI $s / $ta (truth)"
+    echo "  model truth crush $tc m at $tt s, ASI $ta; predicted at $at s: $c m at $t s, ASI $s"
+done <"$W/pt"
+# NHTSA 10146 with the thesis's Table F.1 model (another car, 56 km/h): the
+# error must shrink as the crash unfolds (the 30 ms prediction starts from
+# more measured crush), and is reported
+mc=$(field max_crush_m "$W/nhtsa_f1.t"); mt=$(field t_max_crush_s "$W/nhtsa_f1.t"); ma=$(field asi "$W/nhtsa_f1.t")
+preds "$W/nhtsa_f1.t" >"$W/pn"
+[ "$(wc -l <"$W/pn")" -eq 3 ] && pass || flunk "nhtsa_f1: $(wc -l <"$W/pn") predictions, want 3"
+awk -v mc="$mc" -v mt="$mt" -v ma="$ma" '{ e = ($2 - mc) / mc; if (e < 0) e = -e; err[NR] = e
+    printf "  NHTSA 10146 + Table F.1 model, at %.3f s: crush %.3f m (measured %.3f, %+.1f%%), time %.4f s (%+.1f ms), ASI %.3f (measured %.3f, %+.1f%%)\n",
+           $1, $2, mc, 100 * ($2 - mc) / mc, $3, 1000 * ($3 - mt), $4, ma, 100 * ($4 - ma) / ma }
+    END { exit !(err[3] < err[1]) }' "$W/pn" && pass || flunk "nhtsa_f1: the 30 ms prediction is not closer than the 10 ms one"
+
+# exit status: the run completed or not
+sh tests/target/run.sh "$W/none.tape" >/dev/null 2>&1; rc=$?
+[ $rc -eq 2 ] && pass || flunk "missing tape: exit $rc, want 2"
+sh tests/target/run.sh "$W/nhtsa.tape" --fault >/dev/null 2>"$W/fault.err"; rc=$?
+[ $rc -eq 131 ] && grep -q "fault exception 0x00000003" "$W/fault.err" && pass ||
+    flunk "undefined instruction: exit $rc, want 131 (HardFault through semihosting): $(cat "$W/fault.err")"
+TIMEOUT=0.1 sh tests/target/run.sh "$W/nhtsa.tape" --paced >/dev/null 2>&1; rc=$?
+[ $rc -eq 124 ] && pass || flunk "paced run cut by a 0.1 s timeout: exit $rc, want 124 (0.35 s of samples)"
+TIMEOUT=20 sh tests/target/run.sh "$W/nhtsa.tape" --paced >"$W/paced.t" 2>"$W/paced.err"; rc=$?
+[ $rc -eq 0 ] && cmp -s "$W/paced.t" "$W/nhtsa.f" && grep -q "overruns 0 " "$W/paced.err" && pass ||
+    flunk "paced 10 kHz run: exit $rc, $(tail -1 "$W/paced.err")"
+
+# bounded tick: 5 s of rest before the same pulse must not make any tick
+# longer (worst tick in timer counts, 40 instructions each, +-1 count)
+awk 'NR == 1 { print; next } NR == 2 { split($0, a, ","); t0 = a[1]; for (i = 50000; i > 0; i--) printf "%.6f,0\n", t0 - i / 10000 } { print }' \
+    "$W/half.csv" >"$W/long.csv"
+$T/mktape "$W/long.csv" "$W/long.tape" --v0 50 && sh tests/target/run.sh "$W/long.tape" >"$W/long.t" 2>"$W/long.err" && pass ||
+    flunk "long record run"
+ws=$(sed -n 's/.* worst \([0-9]*\) .*/\1/p' "$W/half.err"); wl=$(sed -n 's/.* worst \([0-9]*\) .*/\1/p' "$W/long.err")
+[ -n "$ws" ] && [ -n "$wl" ] && [ $((wl - ws)) -le 1 ] && pass ||
+    flunk "worst tick grows with the record: $ws counts (0.42 s) vs $wl counts (5.4 s)"
+
+# no heap: an image that calls malloc/free must not link
+make -s build/target/heap_probe.elf >"$W/heap.log" 2>&1 && flunk "an image calling malloc linked" ||
+    { grep -q "__wrap_malloc\|__wrap_free" "$W/heap.log" && pass || flunk "heap probe failed for another reason: $(tail -2 "$W/heap.log")"; }
+[ ! -e $T/heap_probe.elf ] && pass || flunk "heap probe left an image behind"
+
+# stack: every function's frame is known, the worst chain fits the budget,
+# and the check fails when the budget is too small
+make -s size >"$W/size.log" 2>&1 && grep -q "^stack: worst [0-9]* of budget [0-9]* bytes" "$W/size.log" && pass ||
+    flunk "make size / stack check: $(tail -3 "$W/size.log")"
+grep "stack:" "$W/size.log" | sed 's/^/  /'
+[ "$(find $T/firmware $T/hal -name '*.su' | wc -l)" -ge 5 ] && pass || flunk "no -fstack-usage files"
+arm-none-eabi-objdump -d $T/firmware.elf | awk -f tests/target/stack_check.awk -v budget=64 -v roots=Reset_Handler \
+    $(find $T/firmware $T/hal -name '*.su') - >/dev/null 2>&1 && flunk "stack check accepts a 64-byte budget" || pass
+used=$(sed -n 's/.* stack \([0-9]*\) of.*/\1/p' "$W/nhtsa_f1.err")
+worst=$(sed -n 's/^stack: worst \([0-9]*\) .*/\1/p' "$W/size.log")
+[ -n "$used" ] && [ -n "$worst" ] && [ "$used" -le "$worst" ] && pass ||
+    flunk "measured stack high-water $used bytes above the static worst case $worst"
+
+done_checks target_test

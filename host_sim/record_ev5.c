@@ -3,7 +3,8 @@
  * Header sections `----- TEST -----`, `VEHICLE`, ..., `INSTRUMENTATION`,
  * `END`; fields separated by `|` (REFERENCE.md section 3):
  *   TEST     field 15 CLSSPD, the closing (impact) speed in km/h
- *   VEHICLE  field 1 VEHNO, field 11 VEHTWT, the test weight in kg
+ *   VEHICLE  field 1 VEHNO, field 11 VEHTWT, the test weight in kg (of the
+ *            vehicle whose VEHNO the chosen curve has)
  *   INSTRUMENTATION  VEHNO CURNO SENTYP SENLOC SENATT AXIS XUNITS YUNITS
  *            PREFIL INSMAN CALDAT INSRAT CHLMAX INIVEL NFP NLP DELT ...
  * Given a curve (*.NNN) the row with CURNO = NNN is used; given the header,
@@ -23,6 +24,7 @@
 
 #define EV5_MAX_ROWS 512
 #define EV5_FIELDS 24
+#define EV5_MAX_VEH 8
 
 typedef struct {
     long line;
@@ -32,7 +34,8 @@ typedef struct {
 } ev5_row_t;
 
 typedef struct {
-    double clsspd, mass;
+    double clsspd;
+    double mass[EV5_MAX_VEH + 1];   /* test weight by VEHNO (1..EV5_MAX_VEH) */
     char title[128];
     int nrow;
     ev5_row_t row[EV5_MAX_ROWS];
@@ -99,7 +102,7 @@ static int read_head(ev5_head_t *h, const char *path, char *err, size_t errlen)
     if (!t) return rec_fail(err, errlen, path, 0, "out of memory");
     int rc = -1, got;
     char section[32] = "";
-    int have_test = 0, have_veh = 0, ended = 0;
+    int have_test = 0, ended = 0;
     if (rec_open(t, path, err, errlen) != 0) goto out;
     while ((got = rec_next(t, err, errlen)) == 1) {
         char *s = rec_trim(t->buf);
@@ -122,13 +125,14 @@ static int read_head(ev5_head_t *h, const char *path, char *err, size_t errlen)
             }
             copy(h->title, sizeof h->title, n > 1 ? f[1] : "");
             have_test = 1;
-        } else if (rec_same(section, "VEHICLE") && !have_veh) {
-            if (n < 11 || rec_number(f[10], &h->mass) != 0)
-            {
-                rec_fail(err, errlen, path, t->line, "VEHICLE row: field 11 (VEHTWT, kg) missing or not a number");
+        } else if (rec_same(section, "VEHICLE")) {
+            int vehno;
+            double m;
+            if (n < 11 || int_field(f[0], &vehno) != 0 || rec_number(f[10], &m) != 0) {
+                rec_fail(err, errlen, path, t->line, "VEHICLE row: VEHNO or field 11 (VEHTWT, kg) missing or not a number");
                 goto out;
             }
-            have_veh = 1;
+            if (vehno >= 1 && vehno <= EV5_MAX_VEH) h->mass[vehno] = m;
         } else if (rec_same(section, "INSTRUMENTATION")) {
             if (parse_row(h, f, n, path, t->line, err, errlen) != 0) goto out;
         }
@@ -293,7 +297,8 @@ int record_read_ev5(record_t *r, const char *path, char *err, size_t errlen)
     r->t0_s = row[0]->nfp * r->dt_s;
     r->axes = axes;
     for (int a = 0; a < axes; a++) { r->ch[a] = ch[a]; ch[a] = NULL; }
-    r->mass_kg = h->mass > 0 ? h->mass : 0;
+    int veh = row[0]->vehno;   /* the weight of the vehicle that carries the sensor */
+    r->mass_kg = veh >= 1 && veh <= EV5_MAX_VEH && h->mass[veh] > 0 ? h->mass[veh] : 0;
     r->v0_kmh = h->clsspd > 0 ? h->clsspd : (row[0]->inivel > 0 ? row[0]->inivel : 0);
     snprintf(r->name, sizeof r->name, "%.100s, curve %d", h->title, row[0]->curno);
     rc = 0;

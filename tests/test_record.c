@@ -154,6 +154,17 @@ static void ev5_errors(void)
     CHECK(r.n == 20 && fabs(r.ch[REC_AX][19] + 9.5) < 1e-12, "small EV5 values");
     record_free(&r);
 
+    /* two vehicles: the mass is that of the vehicle carrying the sensor */
+    put_file("two.093", curve(20, 0, 1e-4, -1));
+    const char *two = put_file("two.EV5", "----- TEST -----\nV5|TWO CARS|a|b|c|d|e|f|g|h|i|j|k|l|48.5|0\n"
+                                          "----- VEHICLE -----\n1|a|b|c|d|e|f|g|h|i|1500\n2|a|b|c|d|e|f|g|h|i|1300\n"
+                                          "----- INSTRUMENTATION -----\n"
+                                          "2|93|AC|NA|FLLR|XG|SEC|G'S|2800|X|X|800|21|48.5|0|19|100|AM|P|V2\n"
+                                          "----- END -----\n");
+    CHECK(record_read(&r, two, err, sizeof err) == 0, "two-vehicle EV5: %s", err);
+    CHECK(r.mass_kg == 1300 && r.v0_kmh == 48.5, "vehicle 2's mass %g, speed %g", r.mass_kg, r.v0_kmh);
+    record_free(&r);
+
     snprintf(fixed, sizeof fixed, "1|93|AC|NA|FLLR|XG|SEC|FT/S2|2800|X|X|800|21|57.09|0|19|100|AM|P|SMALL");
     expect_error(ev5_variant("units", row, fixed, curve(20, 0, 1e-4, -1)), 21, "unknown units");
     snprintf(fixed, sizeof fixed, "1|93|AC|NA|FLLR|XG|SEC|G'S|2800|X|X|800|21|57.09|0|24|100|AM|P|SMALL");

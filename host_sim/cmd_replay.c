@@ -9,10 +9,11 @@
 #include "hal_host.h"
 #include "replay.h"
 #include "predict_model.h"
+#include "vs_standard.h"
 
 static int usage(void)
 {
-    fprintf(stderr, "usage: crashsim replay FILE [--json] [--mass KG] [--v0 KMH] [--realtime] [--model FILE]\n"
+    fprintf(stderr, "usage: crashsim replay FILE [--json] [--mass KG] [--v0 KMH] [--realtime] [--model FILE] [--vs-standard]\n"
                     "  FILE: CSV (time_s,accel_g[,ay_g,az_g]), NHTSA .EV5/.NNN, ISO-MME folder or .mme\n");
     return 2;
 }
@@ -35,11 +36,12 @@ static void set_model(logger_cfg_t *cfg, void *ctx) { cfg->model = ctx; }
 int cmd_replay(int argc, char **argv)
 {
     const char *path = NULL, *model_path = NULL;
-    int json = 0, realtime = 0;
+    int json = 0, realtime = 0, vs = 0;
     double mass = -1, v0 = -1;
     for (int i = 0; i < argc; i++) {
         if (!strcmp(argv[i], "--json")) json = 1;
         else if (!strcmp(argv[i], "--realtime")) realtime = 1;
+        else if (!strcmp(argv[i], "--vs-standard")) vs = 1;   /* host_sim/vs_standard.h */
         else if (!strcmp(argv[i], "--model")) {
             if (i + 1 >= argc) { fprintf(stderr, "crashsim replay: --model needs a model file\n"); return 2; }
             model_path = argv[++i];
@@ -76,6 +78,11 @@ int cmd_replay(int argc, char **argv)
     }
     if (mass > 0) rec.mass_kg = mass;
     if (v0 > 0) rec.v0_kmh = v0;
+    if (vs) {
+        int rc = vs_standard_cmd(&rec, json);
+        record_free(&rec);
+        return rc;
+    }
     replay_opts_t opt = {0};
     opt.realtime = realtime;
     if (model_path) { opt.customize = set_model; opt.ctx = &model; }

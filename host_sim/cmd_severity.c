@@ -8,24 +8,13 @@
 #include <string.h>
 #include "cmd.h"
 #include "record.h"
+#include "json_out.h"
 #include "severity.h"
 
 static int usage(void)
 {
     fprintf(stderr, "usage: crashsim severity FILE [--json] [--asi-method 1998|2010] [--v0 KMH] [--no-zero]\n");
     return 2;
-}
-
-static void json_str(FILE *f, const char *s)
-{
-    fputc('"', f);
-    for (; *s; s++) {
-        unsigned char ch = (unsigned char)*s;
-        if (ch == '"' || ch == '\\') fprintf(f, "\\%c", ch);
-        else if (ch < 0x20) fprintf(f, "\\u%04x", ch);
-        else fputc(ch, f);
-    }
-    fputc('"', f);
 }
 
 typedef struct {
@@ -59,6 +48,8 @@ static int rows(const sev_result_t *s, row_t *out)
         {"residual_crush_m", &s->residual_crush_m, "m", s->cfc_kin},
         {"peak_g", &s->peak_g, "g", s->cfc_peak},
         {"t_peak_s", &s->t_peak_s, "s", s->cfc_peak},
+        {"peak_cfc180_g", &s->peak180_g, "g", s->cfc_kin},
+        {"t_peak_cfc180_s", &s->t_peak180_s, "s", s->cfc_kin},
     };
     int n = (int)(sizeof r / sizeof r[0]);
     memcpy(out, r, sizeof r);
@@ -70,17 +61,18 @@ static void print_json(const sev_result_t *s, const record_t *rec)
     row_t r[32];
     int n = rows(s, r);
     printf("{\"file\": ");
-    json_str(stdout, rec->name);
+    json_put_str(stdout, rec->name);
     printf(", \"asi_method\": %d", s->asi_method);
     for (int i = 0; i < n; i++) {
         printf(", \"%s\": ", r[i].key);
-        if (r[i].fig->why) printf("null"); else printf("%.6g", r[i].fig->v);
+        json_put_num(stdout, r[i].fig->why ? NAN : r[i].fig->v);
         if (i == 0) {
             printf(", \"asi_class\": ");
-            if (s->asi_class) json_str(stdout, s->asi_class); else printf("null");
+            if (s->asi_class) json_put_str(stdout, s->asi_class); else printf("null");
         }
     }
-    if (s->v0_kmh > 0.0) printf(", \"v0_kmh\": %.6g", s->v0_kmh); else printf(", \"v0_kmh\": null");
+    printf(", \"v0_kmh\": ");
+    json_put_num(stdout, s->v0_kmh > 0.0 ? s->v0_kmh : NAN);
     printf(", \"offset_g\": [%.6g, %.6g, %.6g], \"offset_yaw_dps\": %.6g", s->offset[REC_AX], s->offset[REC_AY],
            s->offset[REC_AZ], s->offset[REC_YAW]);
     printf(", \"cfc\": {\"asi\": %d, \"thiv\": %d, \"phd\": %d, \"oiv\": %d, \"ora\": %d, \"delta_v\": %d, "
@@ -88,14 +80,14 @@ static void print_json(const sev_result_t *s, const record_t *rec)
            s->cfc_asi, s->cfc_flail, s->cfc_flail, s->cfc_flail, s->cfc_flail, s->cfc_kin, s->cfc_kin,
            s->cfc_kin, s->cfc_peak, s->cfc_peak);
     printf(", \"asi_filter\": ");
-    json_str(stdout, s->asi_method == 2010 ? "CFC 180, then 4-pole phaseless Butterworth 13 Hz (EN 1317-1:2010)"
+    json_put_str(stdout, s->asi_method == 2010 ? "CFC 180, then 4-pole phaseless Butterworth 13 Hz (EN 1317-1:2010)"
                                            : "CFC 180, then 50 ms moving mean (EN 1317-1:1998)");
     printf(", \"null_reasons\": {");
     int first = 1;
     for (int i = 0; i < n; i++) {
         if (!r[i].fig->why) continue;
         printf("%s\"%s\": ", first ? "" : ", ", r[i].key);
-        json_str(stdout, r[i].fig->why);
+        json_put_str(stdout, r[i].fig->why);
         first = 0;
     }
     printf("}}\n");

@@ -146,6 +146,11 @@ static void kinematics(sev_result_t *s, chans_t *c, const record_t *r, size_t i0
         if (fabs(a60[i]) > fabs(a60[ip])) ip = i;
     s->peak_g = known(a60[ip]);
     s->t_peak_s = known(record_time(r, ip));
+    size_t iq = i0;
+    for (size_t i = i0; i < n; i++)
+        if (fabs(a[i]) > fabs(a[iq])) iq = i;
+    s->peak180_g = known(a[iq]);
+    s->t_peak180_s = known(record_time(r, iq));
     dv[i0] = 0.0;
     size_t iv = i0;
     for (size_t i = i0 + 1; i < n; i++) {
@@ -192,7 +197,7 @@ static void kinematics(sev_result_t *s, chans_t *c, const record_t *r, size_t i0
         return;
     }
     s->t_sep_s = known(record_time(r, is));
-    s->rebound_kmh = known((v0 - p * dv[is]) * KMH);
+    s->rebound_kmh = known(-(v0 - p * dv[is]) * KMH);   /* speed away */
     s->residual_crush_m = known(cr[is]);
 }
 
@@ -201,7 +206,8 @@ int sev_compute(sev_result_t *s, const record_t *r, const sev_opts_t *o, char *e
     sev_fig_t *figs[] = {&s->asi, &s->asi_time_s, &s->asi_end_s, &s->thiv_kmh, &s->thiv_time_s, &s->phd_g,
                          &s->oiv_ms, &s->oiv_x_ms, &s->oiv_y_ms, &s->oiv_time_s, &s->ora_g, &s->ora_x_g,
                          &s->ora_y_g, &s->delta_v_kmh, &s->max_crush_m, &s->t_max_crush_s, &s->rebound_kmh,
-                         &s->t_sep_s, &s->residual_crush_m, &s->peak_g, &s->t_peak_s};
+                         &s->t_sep_s, &s->residual_crush_m, &s->peak_g, &s->t_peak_s, &s->peak180_g,
+                         &s->t_peak180_s};
     memset(s, 0, sizeof *s);
     for (size_t i = 0; i < sizeof figs / sizeof figs[0]; i++) *figs[i] = unknown_fig;
     s->asi_method = o->asi_method;

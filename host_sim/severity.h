@@ -47,9 +47,10 @@ typedef struct {
     sev_fig_t oiv_ms, oiv_x_ms, oiv_y_ms, oiv_time_s, ora_g, ora_x_g, ora_y_g;
     sev_fig_t delta_v_kmh;          /* largest |velocity change| along x from t = 0 */
     sev_fig_t max_crush_m, t_max_crush_s;
-    sev_fig_t rebound_kmh;          /* closing velocity at separation; negative = moving away */
+    sev_fig_t rebound_kmh;          /* speed away from the barrier at separation (as the logger's) */
     sev_fig_t t_sep_s, residual_crush_m;
-    sev_fig_t peak_g, t_peak_s;     /* largest |ax| after t = 0, J211 sign */
+    sev_fig_t peak_g, t_peak_s;     /* largest |ax| after t = 0, J211 sign (CFC 60) */
+    sev_fig_t peak180_g, t_peak180_s; /* the same at CFC 180 (the logger's class) */
     double v0_kmh;                  /* impact speed used (0: unknown) */
     double offset[REC_CHANNELS];    /* zero level taken off (g, deg/s) */
     int pol;                        /* pulse direction along x: -1 (frontal) or +1 */

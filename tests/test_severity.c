@@ -301,7 +301,7 @@ static void test_kinematics(void)
     CHECK_REL(s.delta_v_kmh.v, 2.0 * S * 3.6, 1e-4, "delta-V of a half-sine = 2 P D / pi");
     CHECK_NEAR(s.t_max_crush_s.v, tm, 2e-5, "t of max crush = 2D/3");
     CHECK_REL(s.max_crush_m.v, hs_crush(tm, v0, Pa, D), 1e-4, "max crush (closed form)");
-    CHECK_REL(s.rebound_kmh.v, (v0 - 2.0 * S) * 3.6, 1e-3, "rebound = v0 - delta-V (negative: away)");
+    CHECK_REL(s.rebound_kmh.v, (2.0 * S - v0) * 3.6, 1e-3, "rebound speed = delta-V - v0");
     /* contact ends at D; the 0.5 g level and CFC 60's rounding of the kink
      * move the detected end by well under a millisecond */
     CHECK_NEAR(s.t_sep_s.v, D, 1e-3, "separation at the end of the pulse");
@@ -419,8 +419,8 @@ static void test_camry(void)
     CHECK(s.delta_v_kmh.v > 57.09 && s.delta_v_kmh.v < 57.09 + 15.0, "delta-V %.2f = v0 + a rebound", s.delta_v_kmh.v);
     CHECK(s.max_crush_m.v > 0.5 && s.max_crush_m.v < 1.0, "max crush %.3f m", s.max_crush_m.v);
     CHECK(s.t_max_crush_s.v > 0.05 && s.t_max_crush_s.v < 0.1, "t max crush %.4f s", s.t_max_crush_s.v);
-    CHECK(s.rebound_kmh.v < 0.0 && s.rebound_kmh.v > -15.0, "rebound %.2f km/h (away)", s.rebound_kmh.v);
-    CHECK_NEAR(s.delta_v_kmh.v, 57.09 - s.rebound_kmh.v, 0.5, "delta-V = v0 - rebound");
+    CHECK(s.rebound_kmh.v > 0.0 && s.rebound_kmh.v < 15.0, "rebound %.2f km/h (away)", s.rebound_kmh.v);
+    CHECK_NEAR(s.delta_v_kmh.v, 57.09 + s.rebound_kmh.v, 0.5, "delta-V = v0 + rebound");
     CHECK(s.residual_crush_m.why == NULL && s.residual_crush_m.v < s.max_crush_m.v, "residual below max crush");
     CHECK(s.thiv_kmh.v > 50.0 && s.thiv_kmh.v < 75.0, "THIV %.1f km/h: about v0 + rebound", s.thiv_kmh.v);
     printf("Camry 10146: ASI %.3f (2010: %.3f) at %.4f s, THIV %.1f km/h, PHD %.2f g, OIV %.2f m/s, ORA %.2f g, "

@@ -2,6 +2,8 @@
 #include "asi.h"
 #include "cs_math.h"
 
+_Static_assert(CS_AXES == 3, "asi_step handles x, y, z");
+
 #define Q_ONE ((cs_real)(1L << ASI_Q_BITS))           /* counts per g */
 #define Q_MAX ((cs_real)(32767L << ASI_Q_BITS))       /* +-32767 g, exact in float */
 
@@ -20,6 +22,7 @@ int asi_init(asi_t *w, double fs_hz)
         w->sum[i] = 0;
         /* n * limit < 2^24 and 2^16 is a power of two: exact in float. */
         w->den[i] = (cs_real)((double)w->n * limit[i] * (double)(1L << ASI_Q_BITS));
+        w->inv[i] = (cs_real)(1.0 / ((double)w->n * limit[i] * (double)(1L << ASI_Q_BITS)));
     }
     w->pos = 0;
     w->count = 0;
@@ -29,39 +32,74 @@ int asi_init(asi_t *w, double fs_hz)
     return 0;
 }
 
-/* Round a g value to counts, saturating; a non-finite one repeats `prev`. */
-static inline int32_t quantise(asi_t *w, cs_real a, int32_t prev)
+/* Round to the nearest count (ties to even, as the FPU's default mode: one
+ * instruction, the same on the M4F as on the host). */
+static inline int32_t round_count(cs_real v)
 {
-    if (!cs_finite(a)) {
-        w->faults++;
-        return prev;
-    }
-    cs_real v = a * Q_ONE;   /* scaling by a power of two: exact */
-    if (v > Q_MAX || v < -Q_MAX) {
+#if defined(__ARM_FP) && !defined(CS_REAL_DOUBLE)
+    float r;
+    __asm__("vcvtr.s32.f32 %0, %1" : "=t"(r) : "t"(v));
+    int32_t q;
+    __builtin_memcpy(&q, &r, sizeof q);
+    return q;
+#elif defined(CS_REAL_DOUBLE)
+    return (int32_t)__builtin_lrint(v);
+#else
+    return (int32_t)__builtin_lrintf(v);
+#endif
+}
+
+/* The rare sample outside +-32767 g or not finite: saturate, or repeat the
+ * previous sample of this axis. */
+static int32_t odd_sample(asi_t *w, int axis, cs_real v)
+{
+    if (v - v == (cs_real)0) {
         w->clamped++;
-        v = v > 0 ? Q_MAX : -Q_MAX;
+        return round_count(v > 0 ? Q_MAX : -Q_MAX);
     }
-    return (int32_t)(v >= 0 ? v + (cs_real)0.5 : v - (cs_real)0.5);
+    w->faults++;
+    return w->q[axis][(w->pos == 0 ? w->n : w->pos) - 1];
+}
+
+/* One axis: the new count in, the oldest out; returns its ratio to the limit. */
+static inline cs_real push(asi_t *w, int i, uint32_t p, cs_real a)
+{
+    cs_real v = a * Q_ONE;   /* scaling by a power of two: exact */
+    /* one test catches both |v| too large and NaN */
+    int32_t q = cs_fabs(v) <= Q_MAX ? round_count(v) : odd_sample(w, i, v);
+    int64_t s = w->sum[i] + ((int64_t)q - w->q[i][p]);
+    w->sum[i] = s;
+    w->q[i][p] = q;
+    return (cs_real)s * w->inv[i];
 }
 
 void asi_step(asi_t *w, const cs_real a_g[CS_AXES])
 {
     uint32_t p = w->pos;
-    uint32_t last = (p == 0 ? w->n : p) - 1;
-    cs_real r2 = 0;
-    for (int i = 0; i < CS_AXES; i++) {
-        int32_t q = quantise(w, a_g[i], w->q[i][last]);
-        w->sum[i] += (int64_t)q - w->q[i][p];
-        w->q[i][p] = q;
-        cs_real r = (cs_real)w->sum[i] / w->den[i];
-        r2 += r * r;
-    }
+    cs_real rx = push(w, 0, p, a_g[0]);
+    cs_real ry = push(w, 1, p, a_g[1]);
+    cs_real rz = push(w, 2, p, a_g[2]);
+    cs_real r2 = rx * rx + ry * ry + rz * rz;
     w->pos = (p + 1 == w->n) ? 0 : p + 1;
+    /* Compare on a product with 1/den (fast); the reported maximum is the
+     * exact division of the sums kept here. */
     if (r2 > w->max2) {
         w->max2 = r2;
         w->max_index = w->count;
+        for (int i = 0; i < CS_AXES; i++)
+            w->max_sum[i] = w->sum[i];
     }
     w->count++;
+}
+
+static cs_real asi_of(const asi_t *w, const int64_t *sum)
+{
+    cs_real r2 = 0;
+    for (int i = 0; i < CS_AXES; i++) {
+        cs_real r = (cs_real)sum[i] / w->den[i];
+        r2 += r * r;
+    }
+    return cs_sqrt(r2);
 }
 
 cs_real asi_mean_g(const asi_t *w, int axis)
@@ -71,17 +109,12 @@ cs_real asi_mean_g(const asi_t *w, int axis)
 
 cs_real asi_now(const asi_t *w)
 {
-    cs_real r2 = 0;
-    for (int i = 0; i < CS_AXES; i++) {
-        cs_real r = (cs_real)w->sum[i] / w->den[i];
-        r2 += r * r;
-    }
-    return cs_sqrt(r2);
+    return asi_of(w, w->sum);
 }
 
 cs_real asi_max(const asi_t *w)
 {
-    return cs_sqrt(w->max2);
+    return asi_of(w, w->max_sum);
 }
 
 double asi_max_end_s(const asi_t *w)
@@ -98,6 +131,8 @@ void asi_reset_max(asi_t *w)
 {
     w->max2 = 0;
     w->max_index = w->count;
+    for (int i = 0; i < CS_AXES; i++)
+        w->max_sum[i] = 0;
 }
 
 const char *asi_class(cs_real asi)

@@ -10,8 +10,8 @@
  * stands for the interval [(k-n+0.5)/fs, (k+0.5)/fs]; it starts full of zeros
  * (the vehicle at rest before the recording).
  *
- * No drift: each sample is quantised once to an int32 count of ASI_Q_G g
- * (2^-16 g, far below any accelerometer's resolution), and the window sum is
+ * No drift: each sample is quantised once to an int32 count of 2^-16 g
+ * (round to nearest, ties to even; far below any accelerometer's resolution), and the window sum is
  * an exact int64 sum of counts: adding the new count and subtracting the
  * oldest leaves no rounding behind, however long the logger runs. The mean is
  * therefore exactly the mean of the quantised window at every sample; only
@@ -22,10 +22,11 @@
  * Work per sample is O(1) (one slot in, one slot out per axis; no loop over
  * the window anywhere except asi_init's clearing). Memory: CS_AXES x
  * ASI_CAP int32 slots, ASI_CAP = CS_MAX_RATE_HZ / 20 (6 KB at 10 kHz).
- * The maximum is tracked on ASI^2 (no square root per sample); each axis's
- * ratio is one division of the exact sum by the exact n * 2^16 * limit, so
- * it is the correctly rounded mean of the quantised window whenever the sum
- * is representable (|sum| < 2^24 in float), e.g. exactly 20/12 for 20 g.
+ * The maximum is found on ASI^2 computed with 1/den (no square root or
+ * division per sample); the window sums at the maximum are kept, and
+ * asi_max() divides them by the exact n * 2^16 * limit, so each ratio is the
+ * correctly rounded mean of the quantised window whenever the sum is
+ * representable (|sum| < 2^24 in float), e.g. exactly 20/12 for 20 g.
  */
 #ifndef ASI_H
 #define ASI_H
@@ -45,11 +46,13 @@ typedef struct {
     int32_t q[CS_AXES][ASI_CAP];  /* the window, quantised counts */
     int64_t sum[CS_AXES];         /* exact sum of the window's counts */
     cs_real den[CS_AXES];         /* n * 2^16 * limit, exact: sum / den = mean / limit */
+    cs_real inv[CS_AXES];         /* 1 / den, for the per-sample comparison */
     uint32_t n;                   /* window length, samples */
     uint32_t pos;                 /* slot of the oldest sample (next to go) */
     uint64_t count;               /* samples seen since asi_init */
     cs_real max2;                 /* largest ASI^2 since init / asi_reset_max */
     uint64_t max_index;           /* sample (0-based, since init) closing that window */
+    int64_t max_sum[CS_AXES];     /* the window sums there */
     uint32_t clamped, faults;     /* samples saturated / non-finite */
     double fs_hz;
 } asi_t;

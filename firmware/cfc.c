@@ -28,10 +28,8 @@ int cfc_design(cfc_coef_t *c, int cfc, double fs_hz, int variant)
     return 0;
 }
 
-/* The numerator uses a1 = 2 a0 = 2 a2, true of every J211 section: a0 (x +
- * 2 x1 + x2) is the same filter with two fewer multiplications and no
- * cancellation between the three products. */
-static inline cs_real section(cfc_biquad_t *s, const cfc_coef_t *c, cs_real x)
+/* The numerator as in cfc_step (a1 = 2 a0 = 2 a2). */
+cs_real cfc_biquad_step(cfc_biquad_t *s, const cfc_coef_t *c, cs_real x)
 {
     cs_real y = c->a0 * ((x + s->x2) + (s->x1 + s->x1)) + c->b1 * s->y1 + c->b2 * s->y2;
     s->x2 = s->x1;
@@ -41,33 +39,20 @@ static inline cs_real section(cfc_biquad_t *s, const cfc_coef_t *c, cs_real x)
     return y;
 }
 
-cs_real cfc_biquad_step(cfc_biquad_t *s, const cfc_coef_t *c, cs_real x)
-{
-    return section(s, c, x);
-}
-
 void cfc_init(cfc_t *f, const cfc_coef_t *c, cs_real x0)
 {
     /* Steady state of the stored (rounded) coefficients, so that a constant
-     * input x0 continues without any transient. */
+     * input x0 continues without a transient: each section's output is
+     * g x0 with g its DC gain, and the states are what the recursion of
+     * cfc_step holds then. */
     cs_real g = (c->a0 + c->a1 + c->a2) / ((cs_real)1 - c->b1 - c->b2);
-    cs_real in = x0;
+    cs_real w = x0 * g, y = w * g;
+    cs_real ax = c->a0 * x0, aw = c->a0 * w;
     f->c = *c;
-    for (int i = 0; i < 2; i++) {
-        cs_real out = in * g;
-        f->s[i].x1 = f->s[i].x2 = in;
-        f->s[i].y1 = f->s[i].y2 = out;
-        in = out;
-    }
-}
-
-cs_real cfc_step(cfc_t *f, cs_real x)
-{
-    /* A non-finite sample would poison the recursion for ever: repeat the
-     * previous input instead (the caller flags the sample). */
-    if (!cs_finite(x))
-        x = f->s[0].x1;
-    return section(&f->s[1], &f->c, section(&f->s[0], &f->c, x));
+    f->s2 = ax + c->b2 * w;
+    f->s1 = (ax + ax) + c->b1 * w + f->s2;
+    f->t2 = aw + c->b2 * y;
+    f->t1 = (aw + aw) + c->b1 * y + f->t2;
 }
 
 double cfc_delay_s(const cfc_coef_t *c, double fs_hz)

@@ -30,10 +30,14 @@ typedef struct {
     cs_real x1, x2, y1, y2;
 } cfc_biquad_t;
 
-/* The causal real-time filter: the section applied twice in cascade. */
+/* The causal real-time filter: the section applied twice in cascade, each
+ * in transposed direct form II (two states per section, three
+ * multiplications: the fewest operations per tick; in float its roundoff is
+ * as small as direct form I's for these pole radii, see tests/test_cfc_f32). */
 typedef struct {
     cfc_coef_t c;
-    cfc_biquad_t s[2];
+    cs_real s1, s2;   /* first section */
+    cs_real t1, t2;   /* second section */
 } cfc_t;
 
 /* Design class cfc (60, 180, 600, 1000) at fs_hz. Returns 0, or -1 when the
@@ -46,8 +50,25 @@ cs_real cfc_biquad_step(cfc_biquad_t *s, const cfc_coef_t *c, cs_real x);
 /* Start the causal cascade at rest on level x0 (no start-up transient). */
 void cfc_init(cfc_t *f, const cfc_coef_t *c, cs_real x0);
 
-/* Filter one sample. */
-cs_real cfc_step(cfc_t *f, cs_real x);
+/* Filter one sample. x must be finite: a NaN or inf would stay in the
+ * recursion until the next cfc_init, so faulty samples are substituted
+ * before the filter, once, where they are flagged (firmware/logger.c
+ * take_sample repeats the last good sample). Inline: it is the hottest code
+ * of the logger (once per axis per tick). Uses a1 = 2 a0 = 2 a2, true of
+ * every J211 section. */
+static inline cs_real cfc_step(cfc_t *f, cs_real x)
+{
+    const cfc_coef_t *c = &f->c;
+    cs_real ax = c->a0 * x;
+    cs_real w = ax + f->s1;
+    f->s1 = (ax + ax) + c->b1 * w + f->s2;
+    f->s2 = ax + c->b2 * w;
+    cs_real aw = c->a0 * w;
+    cs_real y = aw + f->t1;
+    f->t1 = (aw + aw) + c->b1 * y + f->t2;
+    f->t2 = aw + c->b2 * y;
+    return y;
+}
 
 /* Low-frequency group delay of the causal cascade, in seconds. */
 double cfc_delay_s(const cfc_coef_t *c, double fs_hz);

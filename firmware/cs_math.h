@@ -35,6 +35,16 @@ static inline cs_real cs_sqrt(cs_real x)
 #endif
 }
 
+/* |x| (a bit operation, no libm). */
+static inline cs_real cs_fabs(cs_real x)
+{
+#ifdef CS_REAL_DOUBLE
+    return __builtin_fabs(x);
+#else
+    return __builtin_fabsf(x);
+#endif
+}
+
 /* Is x a finite number? (x - x is NaN for NaN and +-inf.) */
 static inline int cs_finite(cs_real x)
 {

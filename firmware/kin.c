@@ -20,13 +20,12 @@ void kin_config_default(kin_config_t *c, double fs_hz, cs_real v0_ms)
     c->v0_ms = v0_ms;
 }
 
-static void track_restart(kin_track_t *t, uint32_t n)
+static inline void track_restart(kin_track_t *t, uint32_t n)
 {
     t->quiet = n;
-    t->run = 0;
+    t->above = 0;
     t->sv = t->sx = 0;
     t->peak = 0;
-    t->peak_i = n;
 }
 
 void kin_rearm(kin_t *k)
@@ -35,14 +34,13 @@ void kin_rearm(kin_t *k)
     uint32_t last = k->n - 1;   /* the latest sample counts as quiet */
     for (int j = 0; j < 2; j++) {
         track_restart(&k->tr[j], last);
-        k->tr[j].above = 0;
+        k->tr[j].peak_i = last;
     }
     k->state = KIN_ARMED;
     k->sv = k->sx = 0;
     k->close_prev = k->cfg.v0_ms;
     k->quiet_run = 0;
     k->close_run = k->dv_run = k->t_run = 0;
-    k->grew = 0;
     k->r = none;
 }
 
@@ -68,102 +66,131 @@ int kin_init(kin_t *k, const kin_config_t *c, double fs_hz)
     return 0;
 }
 
-/* Before the trigger: both pulse directions, O(1). Returns 1 on trigger. */
+/* Before the trigger: both pulse directions, O(1). A quiet sample only
+ * notes its index; the sums restart at the first non-quiet sample after it.
+ * Returns 1 on trigger. */
 static int armed(kin_t *k, uint32_t n, cs_real ap, cs_real a)
 {
     const kin_config_t *c = &k->cfg;
     for (int j = 0; j < 2; j++) {
         kin_track_t *t = &k->tr[j];
         cs_real pa = j ? a : -a;
-        if (pa <= c->onset_g || t->run >= c->max_pre_n) {
+        if (pa <= c->onset_g) {
+            t->quiet = n;
+            continue;
+        }
+        /* n - quiet - 1 earlier non-quiet samples; too many: start afresh */
+        uint32_t run = n - t->quiet;
+        if (run > c->max_pre_n) {
             track_restart(t, n);
+            continue;
+        }
+        if (run == 1) {   /* first sample out of the quiet band */
+            t->sv = ap + a;
+            t->sx = t->sv;
+            t->peak = pa;
+            t->peak_i = n;
+            t->above = 0;
         } else {
             cs_real sv = t->sv + (ap + a);
             t->sx += t->sv + sv;
             t->sv = sv;
-            t->run++;
             if (pa > t->peak) {
                 t->peak = pa;
                 t->peak_i = n;
             }
         }
-        if (pa > c->trigger_g) {
-            if (++t->above >= c->trigger_n) {
-                kin_result_t *r = &k->r;
-                r->triggered = 1;
-                r->pol = j ? 1 : -1;
-                r->onset_index = t->quiet;
-                r->trigger_index = n;
-                r->trigger_s = (cs_real)(n - t->quiet) * k->dt;
-                r->peak_g = j ? t->peak : -t->peak;
-                r->t_peak_s = (cs_real)(t->peak_i - t->quiet) * k->dt;
-                r->crush_known = c->v0_ms > 0;
-                k->sv = t->sv;
-                k->sx = t->sx;
-                k->state = KIN_EVENT;
-                return 1;
-            }
-        } else {
+        if (!(pa > c->trigger_g)) {
             t->above = 0;
+        } else if (++t->above >= c->trigger_n) {
+            kin_result_t *r = &k->r;
+            r->triggered = 1;
+            r->pol = j ? 1 : -1;
+            r->onset_index = t->quiet;
+            r->trigger_index = n;
+            r->trigger_s = (cs_real)(n - t->quiet) * k->dt;
+            r->peak_g = j ? t->peak : -t->peak;
+            k->p = (cs_real)r->pol;
+            k->ppeak = t->peak;
+            r->t_peak_s = (cs_real)(t->peak_i - t->quiet) * k->dt;
+            r->crush_known = c->v0_ms > 0;
+            k->sv = t->sv;
+            k->sx = t->sx;
+            k->state = KIN_EVENT;
+            return 1;
         }
     }
     return 0;
 }
 
-/* After the trigger: results of sample n from the sums (already including n). */
+/* Separation: the first of sep_n consecutive quiet samples (after maximum
+ * crush where crush is known); delta-V and rebound are taken there. */
+static void separation(kin_t *k, cs_real t, cs_real dv, cs_real close, int quiet)
+{
+    kin_result_t *r = &k->r;
+    if (!quiet) {
+        k->quiet_run = 0;
+    } else if (k->quiet_run++ == 0) {
+        k->close_run = close;
+        k->dv_run = dv;
+        k->t_run = t;
+    } else if (k->quiet_run >= k->cfg.sep_n) {
+        r->separated = 1;
+        r->t_sep_s = k->t_run;
+        dv = k->dv_run;
+        close = k->close_run;
+    }
+    r->delta_v_kmh = cs_fabs(dv) * KMH_PER_MS;
+    r->rebound_kmh = r->crush_known ? close * KMH_PER_MS : (cs_real)0;
+}
+
+/* After the trigger: results of sample n from the sums (already including
+ * n). Straight-line while the vehicle closes in: the worst-case tick. */
 static void update(kin_t *k, uint32_t n, cs_real a)
 {
-    const kin_config_t *c = &k->cfg;
     kin_result_t *r = &k->r;
-    cs_real p = (cs_real)r->pol;
-    cs_real t = (cs_real)(n - r->onset_index) * k->dt;
-    cs_real dv = k->sv * k->kv;
-    cs_real pa = p * a;
+    const cs_real p = k->p, v0 = k->cfg.v0_ms;
+    const cs_real t = (cs_real)(n - r->onset_index) * k->dt;
+    const cs_real dv = k->sv * k->kv, dx = k->sx * k->kx;
+    const cs_real pa = p * a;
     r->t_s = t;
     r->dv_ms = dv;
-    r->dx_m = k->sx * k->kx;
-    if (pa > p * r->peak_g) {
+    r->dx_m = dx;
+    if (pa > k->ppeak) {
+        k->ppeak = pa;
         r->peak_g = a;
         r->t_peak_s = t;
     }
-    int quiet = pa <= c->onset_g;
-    cs_real close = 0;
-    if (r->crush_known) {
-        close = c->v0_ms - p * dv;
-        r->crush_m = c->v0_ms * t - p * r->dx_m;
-        if (r->crush_m > r->max_crush_m) {
-            r->max_crush_m = r->crush_m;
-            r->t_max_crush_s = t;
-            k->grew = 1;
-        }
-        if (k->close_prev > 0 && close <= 0 && k->grew) {
+    if (!r->crush_known) {
+        if (!r->separated)
+            separation(k, t, dv, 0, pa <= k->cfg.onset_g);
+        return;
+    }
+    const cs_real close = v0 - p * dv, crush = v0 * t - p * dx;
+    r->crush_m = crush;
+    if (crush > r->max_crush_m) {       /* still (or again) compressing */
+        r->max_crush_m = crush;
+        r->t_max_crush_s = t;
+        r->crush_done = 0;
+    }
+    if (!r->crush_done) {
+        if (close <= 0) {
             /* closing velocity zero between the two samples */
-            r->t_max_crush_s = t - k->dt + k->dt * (k->close_prev / (k->close_prev - close));
+            cs_real cp = k->close_prev;
+            if (cp > 0)
+                r->t_max_crush_s = t - k->dt + k->dt * (cp / (cp - close));
             r->crush_done = 1;
-            k->grew = 0;
         }
         k->close_prev = close;
-        quiet = quiet && r->crush_done;   /* separation only after max crush */
-    }
-    if (!r->separated) {
-        if (quiet) {
-            if (k->quiet_run++ == 0) {
-                k->close_run = close;
-                k->dv_run = dv;
-                k->t_run = t;
-            }
-            if (k->quiet_run >= c->sep_n) {
-                r->separated = 1;
-                r->t_sep_s = k->t_run;
-                dv = k->dv_run;
-                close = k->close_run;
-            }
-        } else {
-            k->quiet_run = 0;
+        if (!r->separated) {
+            r->delta_v_kmh = cs_fabs(dv) * KMH_PER_MS;
+            r->rebound_kmh = close * KMH_PER_MS;
         }
-        r->delta_v_kmh = (dv < 0 ? -dv : dv) * KMH_PER_MS;
-        r->rebound_kmh = r->crush_known ? close * KMH_PER_MS : (cs_real)0;
+        return;
     }
+    k->close_prev = close;
+    if (!r->separated)
+        separation(k, t, dv, close, pa <= k->cfg.onset_g);
 }
 
 int kin_step(kin_t *k, cs_real a)
@@ -176,6 +203,10 @@ int kin_step(kin_t *k, cs_real a)
     cs_real ap = k->a_prev;
     k->a_prev = a;
     if (k->state == KIN_ARMED) {
+        if (cs_fabs(a) <= k->cfg.onset_g) {   /* quiet both ways: the usual tick */
+            k->tr[0].quiet = k->tr[1].quiet = n;
+            return KIN_ARMED;
+        }
         if (!armed(k, n, ap, a))
             return KIN_ARMED;
     } else {

@@ -60,10 +60,9 @@ typedef struct {
 /* Per pulse direction, before the trigger. */
 typedef struct {
     uint32_t quiet;      /* index of the last quiet sample */
-    uint32_t run;        /* non-quiet samples since it */
     uint32_t above;      /* consecutive samples beyond the trigger level */
     cs_real sv, sx;      /* unscaled integral sums since quiet */
-    cs_real peak;        /* largest p*a since quiet, and its sample */
+    cs_real peak;        /* largest p*a since quiet (0 at quiet), and its sample */
     uint32_t peak_i;
 } kin_track_t;
 
@@ -99,11 +98,11 @@ typedef struct {
     int state;              /* KIN_ARMED / KIN_EVENT */
     kin_track_t tr[2];      /* [0]: p = -1, [1]: p = +1 */
     cs_real sv, sx;         /* in event: unscaled sums since onset */
+    cs_real p, ppeak;       /* pulse direction, largest p*a */
     cs_real close_prev;     /* closing velocity at the previous sample */
     uint32_t quiet_run;     /* in event: consecutive quiet samples */
     cs_real close_run;      /* closing velocity, dv and time at its start */
     cs_real dv_run, t_run;
-    int grew;               /* max crush rose since the last zero crossing */
     uint32_t faults;        /* non-finite samples */
     kin_result_t r;
 } kin_t;

@@ -47,7 +47,7 @@ static double brute_sum(const double *hist, long k, long n)
     double s = 0;
     for (long i = k - n + 1; i <= k; i++)
         if (i >= 0)
-            s += (double)lround(hist[i] * 65536.0);
+            s += (double)lrint(hist[i] * 65536.0);
     return s;
 }
 

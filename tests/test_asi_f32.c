@@ -41,7 +41,7 @@ int main(void)
             for (int k = 0; k < 3; k++) {
                 int64_t s = 0;
                 for (int j = 0; j < N; j++)
-                    s += (int64_t)lroundf(hist[k][j] * 65536.0f);
+                    s += (int64_t)lrintf(hist[k][j] * 65536.0f);
                 mismatches += s != w.sum[k];
             }
         }

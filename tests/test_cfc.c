@@ -114,7 +114,7 @@ static void delay(void)
     }
 }
 
-static void start_and_faults(void)
+static void start_on_level(void)
 {
     cfc_coef_t c;
     cfc_design(&c, 180, 10000, CFC_SAE);
@@ -124,19 +124,6 @@ static void start_and_faults(void)
     for (int i = 0; i < 1000; i++)
         worst = fmax(worst, fabs(cfc_step(&f, 1.25) - 1.25));
     CHECK(worst < 1e-12, "init on a level: no transient (%.3g)", worst);
-    /* a NaN sample repeats the previous input and the filter stays finite */
-    cfc_t g, h;
-    cfc_init(&g, &c, 0);
-    cfc_init(&h, &c, 0);
-    for (int i = 0; i < 50; i++) {
-        cs_real x = (cs_real)sin(i * 0.1);
-        cfc_step(&g, x);
-        cfc_step(&h, x);
-    }
-    cs_real last = (cs_real)sin(49 * 0.1);
-    cs_real yg = cfc_step(&g, NAN), yh = cfc_step(&h, last);
-    CHECK(yg == yh && isfinite(yg), "NaN sample = previous sample repeated");
-    CHECK(isfinite(cfc_step(&g, INFINITY)), "inf sample keeps the filter finite");
 }
 
 int main(void)
@@ -145,6 +132,6 @@ int main(void)
     refusals();
     magnitude();
     delay();
-    start_and_faults();
+    start_on_level();
     return check_done("test_cfc");
 }

@@ -127,7 +127,7 @@ static void no_false_triggers(void)
     CHECK(!ev, "20 s of braking with spikes: no trigger");
     /* the pre-trigger integrals ran over a non-quiet record (braking beyond
      * onset_g): restarts bound them to max_pre_n samples */
-    CHECK(k.tr[0].run < c.max_pre_n, "pre-trigger run bounded by max_pre_n");
+    CHECK(k.n - 1 - k.tr[0].quiet <= c.max_pre_n, "pre-trigger run bounded by max_pre_n");
     CHECK(fabs(k.tr[0].sv * k.kv) < 1.0 * G * c.max_pre_n * DT * 1.5, "pre-trigger dv bounded");
     kin_rearm(&k);
     uint32_t base = k.n;

@@ -116,7 +116,7 @@ int report_text(char *buf, size_t n, const logger_report_t *r, const report_meta
         }
         put(&o, "\n");
     } else {
-        put(&o, "  impact speed   unknown%s\n", m->mass_kg > 0 ? "" : "");
+        put(&o, "  impact speed   unknown\n");
     }
     if (!r->triggered) {
         put(&o, "\n  No impact detected: the x axis never passed the trigger level.\n");
@@ -141,7 +141,7 @@ int report_text(char *buf, size_t n, const logger_report_t *r, const report_meta
         if (r->separated) put(&o, "  rebound        %.2f km/h\n", (double)r->rebound_kmh);
         else put(&o, "  rebound        not seen (no separation within the event)\n");
     } else {
-        put(&o, "  max crush      unknown: %s\n", no_v0_note);
+        put(&o, "  max crush      unknown: no impact speed (give --v0 KMH)\n");
     }
     put(&o, "  peak           %.1f g at t = %+.4f s (x, CFC 180)\n", (double)r->peak_g, (double)r->t_peak_s);
     put(&o, "\nData quality\n");

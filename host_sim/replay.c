@@ -34,7 +34,7 @@ int replay_run(const record_t *r, const replay_opts_t *o, replay_result_t *out, 
     cfg.t0_s = r->t0_s;
     if (o->customize) o->customize(&cfg, o->ctx);
     if (logger_init(&lg, &cfg) != 0) {
-        snprintf(err, errlen, "%s: the logger cannot run at %.6g Hz with %d axes (capacity %d Hz)", r->name,
+        snprintf(err, errlen, "%s: the logger cannot run at %.6g Hz with %d axes (it needs 1800..%d Hz: 10 x CFC 180 up to its buffers)", r->name,
                  1.0 / r->dt_s, r->axes, CS_MAX_RATE_HZ);
         hal_host_close();
         return -1;

@@ -24,6 +24,7 @@
 #include "flail.h"
 #include "record.h"
 #include "severity.h"
+#include "vs_standard.h"
 
 #define PI 3.14159265358979323846
 #define G CS_G
@@ -430,6 +431,64 @@ static void test_camry(void)
     record_free(&r);
 }
 
+/* a deterministic noise for the synthetic pulses (p[3] = rms, g) */
+static double noisy_half_sine(double t, const double *p)
+{
+    unsigned long k = (unsigned long)llround((t + 1.0) * 1e6) * 2654435761ul;
+    double u = (double)((k >> 7) % 100000) / 100000.0 - 0.5;   /* uniform, rms 1/sqrt12 */
+    return half_sine(t, p) + p[3] * sqrt(12.0) * u;
+}
+static double triangle(double t, const double *p)
+{
+    return t >= 0 && t <= p[1] ? p[0] * (1.0 - fabs(2.0 * t / p[1] - 1.0)) : 0.0;
+}
+
+/* --vs-standard: the firmware's ASI within 2 % of the standard's */
+static void test_vs_standard(void)
+{
+    static vs_result_t v;
+    char err[512];
+    struct { pulse_fn f; double fs, P, D, noise; } cases[] = {
+        {half_sine, 10000, -30, 0.080, 0}, {half_sine, 10000, -60, 0.030, 0}, {half_sine, 10000, -12, 0.150, 0},
+        {half_sine, 5000, -25, 0.100, 0}, {half_sine, 20000, -40, 0.060, 0}, {half_sine, 50000, -35, 0.070, 0},
+        {rect, 10000, -20, 0.100, 0}, {rect, 10000, -45, 0.040, 0}, {triangle, 10000, -50, 0.090, 0},
+        {noisy_half_sine, 10000, -30, 0.080, 1.0}, {noisy_half_sine, 20000, -20, 0.120, 2.0},
+    };
+    double worst = 0.0;
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        double p[4] = {cases[i].P, cases[i].D, 0, cases[i].noise};
+        record_t r = make(cases[i].fs, -0.02, 0.4, cases[i].f, NULL, NULL, NULL, p);
+        r.v0_kmh = 50.0;
+        int rc = vs_standard_run(&r, &v, err, sizeof err);
+        CHECK(rc == 0 && v.fw.report.triggered, "case %zu runs and triggers: %s", i, rc ? err : "");
+        CHECK(fabs(v.asi_rel) <= VS_ASI_TOL, "case %zu (%.0f g x %.0f ms at %.0f Hz): firmware ASI %.4f vs %.4f",
+              i, cases[i].P, 1e3 * cases[i].D, cases[i].fs, (double)v.fw.report.asi, v.std.asi.v);
+        CHECK_NEAR(v.fw.report.asi_time_s, v.std.asi_time_s.v, 1e-3, "ASI window time after the lag correction");
+        CHECK(v.delay_s > 0.0 && v.delay_s < 0.002, "cfc_delay_s %.5f s", v.delay_s);
+        worst = fmax(worst, fabs(v.asi_rel));
+        record_free(&r);
+    }
+    /* three axes */
+    double h3[4] = {-30.0, 0.080, 12.0, -5.0};
+    record_t r = make(10000.0, -0.02, 0.4, half_sine, half_sine_y, half_sine_z, NULL, h3);
+    CHECK(vs_standard_run(&r, &v, err, sizeof err) == 0, "3-axis runs");
+    CHECK(fabs(v.asi_rel) <= VS_ASI_TOL, "3-axis: firmware ASI %.4f vs %.4f", (double)v.fw.report.asi, v.std.asi.v);
+    worst = fmax(worst, fabs(v.asi_rel));
+    record_free(&r);
+    /* the shipped recording */
+    if (record_read(&r, "tests/data/nhtsa-10146/v10146.EV5", err, sizeof err) == 0) {
+        CHECK(vs_standard_run(&r, &v, err, sizeof err) == 0, "NHTSA runs");
+        CHECK(fabs(v.asi_rel) <= VS_ASI_TOL, "NHTSA 10146: firmware ASI %.4f vs standard %.4f",
+              (double)v.fw.report.asi, v.std.asi.v);
+        worst = fmax(worst, fabs(v.asi_rel));
+        record_free(&r);
+    } else {
+        CHECK(0, "shipped recording: %s", err);
+    }
+    printf("vs-standard: worst firmware/standard ASI difference %.3f %% (limit %.0f %%)\n", 100 * worst,
+           100 * VS_ASI_TOL);
+}
+
 int main(void)
 {
     test_flail_closed_forms();
@@ -440,5 +499,6 @@ int main(void)
     test_refusals();
     test_thesis_taurus();
     test_camry();
+    test_vs_standard();
     return check_done("test_severity");
 }

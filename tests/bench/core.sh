@@ -29,9 +29,11 @@ mix=$(per_sample mix 100000 10000)
 echo "  10 kHz crash record (a crash per second, 50% in event): $mix"
 echo "  10 kHz armed only (the logger's usual state):           $(per_sample armed 100000 10000)"
 echo "  10 kHz one crash, then in event:                         $(per_sample event 100000 10000)"
-t=$($B --trigger 10000)
+t=$($B --trigger mix 10000 | cut -d" " -f1)
 echo "  single ticks: trigger tick $(ir core_probe mix 2000 10000 "$t"), compressing tick (+20 ms) $(ir core_probe mix 2000 10000 $((t + 200)))," \
      "armed tick $(ir core_probe mix 2000 10000 100)"
+set -- $($B --trigger ramp 10000); r=$1
+echo "  trigger tick after a long pre-trigger (onset $(($1 - $2)) samples back): $(ir core_probe ramp $((r + 10)) 10000 "$r")"
 echo "  O(1) in the window length: 2 kHz (ASI window 100) $(per_sample mix 20000 2000), 10 kHz (window 500) $mix"
 echo "static RAM of the core state: $($B --sizes)"
 echo "goals: <= 250 instructions per sample, <= 16384 B static RAM"

@@ -5,8 +5,10 @@
  *                                    given) goes through core_probe() instead
  *     MODE mix:   a crash every second, re-armed 0.5 s after each trigger
  *     MODE armed: noise only, never triggers (the logger's usual state)
- *     MODE event: one crash, then N samples in the event (the worst case)
- *   core_bench --trigger [RATE_HZ]   print the index of the first trigger tick
+ *     MODE event: one crash, then N samples in the event
+ *     MODE ramp:  like event, but 80 ms at -0.5 g (above the onset level,
+ *                 below the trigger) before a -10 g step: a long pre-trigger
+ *   core_bench --trigger MODE [RATE_HZ]  print the first trigger tick and its onset
  *   core_bench --sizes               static RAM of the core state
  * core_step() is the only thing callgrind counts (--toggle-collect). */
 #include <stdio.h>
@@ -46,11 +48,16 @@ static double noise(void)
 
 /* A crash every second: 50 ms quiet, then x -36 g half-sine 80 ms, y and z
  * smaller; the logger's re-arm after 0.5 s is outside the step. */
-static int mode;   /* 0 mix, 1 armed, 2 event */
+static int mode;   /* 0 mix, 1 armed, 2 event, 3 ramp */
 
 static void sample(long i, double fs, cs_real a[CS_AXES])
 {
-    double t = mode == 1 ? -1 : mode == 2 ? (double)i / fs - 0.05 : fmod((double)i / fs, 1.0) - 0.05;
+    double t = mode == 1 ? -1 : mode >= 2 ? (double)i / fs - 0.05 : fmod((double)i / fs, 1.0) - 0.05;
+    if (mode == 3) {
+        a[0] = (cs_real)((t < 0 ? 0 : t < 0.08 ? -0.5 : -10) + noise());
+        a[1] = a[2] = (cs_real)noise();
+        return;
+    }
     double s = (t > 0 && t < 0.08) ? sin(M_PI * t / 0.08) : 0;
     a[0] = (cs_real)(-36 * s + noise());   /* dv 18 m/s: rebounds */
     a[1] = (cs_real)(4 * s + noise());
@@ -80,10 +87,12 @@ int main(int argc, char **argv)
         return 0;
     }
     int trig = argc > 1 && argv[1][0] == '-';
-    if (!trig && argc > 1)
-        mode = argv[1][0] == 'a' ? 1 : argv[1][0] == 'e' ? 2 : 0;
-    argv += !trig;
-    argc -= !trig;
+    argv += trig;
+    argc -= trig;
+    if (argc > 1)
+        mode = argv[1][0] == 'a' ? 1 : argv[1][0] == 'e' ? 2 : argv[1][0] == 'r' ? 3 : 0;
+    argv++;
+    argc--;
     long n = trig ? 2000000L : (argc > 1 ? atol(argv[1]) : 100000L);
     double fs = argc > 2 ? atof(argv[2]) : 10000.0;
     long probe = argc > 3 ? atol(argv[3]) : -1;
@@ -100,7 +109,7 @@ int main(int argc, char **argv)
         if (armed && st == KIN_EVENT) {
             events++;
             if (trig) {
-                printf("%ld\n", i);
+                printf("%ld %u\n", i, (unsigned)c.kin.r.onset_index);
                 return 0;
             }
         }

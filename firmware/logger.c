@@ -300,11 +300,12 @@ static void freeze(logger_t *lg, int reason)
     r->pulse_n = lg->pulse_n;
     r->pulse_decim = lg->pulse_decim;
     /* PREDICT HOOK: at_s stays time after contact; the predicted time of
-     * maximum crush goes to the report's time base like the measured one */
+     * maximum crush goes to the report's time base (float add: no soft
+     * double in this tick) */
     r->n_pred = (uint8_t)predict_count(&lg->pred);
     for (int i = 0; i < r->n_pred; i++) {
         r->pred[i] = *predict_get(&lg->pred, i);
-        r->pred[i].t_max_crush_s = (cs_real)(onset + (double)r->pred[i].t_max_crush_s);
+        r->pred[i].t_max_crush_s += r->trigger_time_s;
     }
 
     uint32_t *w = lg->words + 4;
@@ -408,8 +409,8 @@ static int take_sample(logger_t *lg, const hal_sample_t *s)
         lg->state = LOGGER_IN_EVENT;
     }
     asi_step(&lg->asi, a);
-    if (lg->state == LOGGER_IN_EVENT || lg->state == LOGGER_POST_EVENT)   /* PREDICT HOOK */
-        predict_step(&lg->pred, kin_result(&lg->kin), asi_max(&lg->asi));
+    if (lg->pred.m && (lg->state == LOGGER_IN_EVENT || lg->state == LOGGER_POST_EVENT))   /* PREDICT HOOK */
+        predict_step(&lg->pred, kin_result(&lg->kin), &lg->asi);
     return loud;
 }
 

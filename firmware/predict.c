@@ -136,7 +136,7 @@ static int advance(predict_t *p)
     return (p->peaked && p->s.acc[0] == 0) || p->s.t >= p->t_end;
 }
 
-void predict_step(predict_t *p, const kin_result_t *r, cs_real asi_so_far)
+void predict_step(predict_t *p, const kin_result_t *r, const asi_t *w)
 {
     uint32_t k;
 
@@ -156,7 +156,7 @@ void predict_step(predict_t *p, const kin_result_t *r, cs_real asi_so_far)
         return;
     }
     if (k % p->grid_n == 0 && r->t_s + p->dt / 2 >= p->at_s[p->next])
-        start(p, r, k, asi_so_far);
+        start(p, r, k, asi_max(w));
 }
 
 int predict_count(const predict_t *p)

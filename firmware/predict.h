@@ -26,8 +26,8 @@
  *     ASI(t) = |v(t) - v(t - W*G/fs)| / (W*G/fs) / 12 g,   W = round(50 ms / grid)
  * with v measured up to the start and modelled after it (a ring of W + 1
  * grid velocities; before contact v = v0). The predicted ASI is the larger
- * of the ASI measured so far (all axes, passed in) and the largest forecast
- * window. At 10 kHz the grid windows are exactly the logger's 50 ms windows
+ * of the ASI measured so far (all axes, asi_max of the logger's window) and
+ * the largest forecast window. At 10 kHz the grid windows are exactly the logger's 50 ms windows
  * sampled every 10th sample.
  *
  * A prediction falls due at the first grid point at or after its at_s (or
@@ -44,6 +44,7 @@
 #include "cs_real.h"
 #include "lpm.h"
 #include "kin.h"
+#include "asi.h"
 
 #define PREDICT_MAX 3           /* predictions at 10, 20, 30 ms after contact */
 #define PREDICT_WIN_MAX 64      /* most grid intervals in the 50 ms window */
@@ -93,10 +94,11 @@ int predict_init(predict_t *p, const lpm_model_t *m, cs_real v0_ms, double fs_hz
 /* Forget the event (keep the configuration), e.g. when the logger rearms. */
 void predict_reset(predict_t *p);
 
-/* One tick, after kin_step: r = the kinematics so far, asi_so_far = the
- * largest ASI measured in the event up to this sample. Does nothing before
- * the trigger, without v0 (crush unknown), or when all are done. */
-void predict_step(predict_t *p, const kin_result_t *r, cs_real asi_so_far);
+/* One tick, after kin_step and asi_step: r = the kinematics so far, w = the
+ * logger's ASI window, whose maximum (the ASI measured in the event so far)
+ * is read only on the tick a forecast starts. Does nothing before the
+ * trigger, without v0 (crush unknown), or when all are done. */
+void predict_step(predict_t *p, const kin_result_t *r, const asi_t *w);
 
 /* Predictions finished so far (0..PREDICT_MAX), in order of at_s. */
 int predict_count(const predict_t *p);

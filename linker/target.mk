@@ -72,3 +72,7 @@ $(TGT)/pulse: tests/target/pulse.c $(LIB64)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(TGT_HOSTFLAGS) -DCS_REAL_DOUBLE -o $@ tests/target/pulse.c $(LIB64) $(LDLIBS)
 test: $(TGT)/pulse
+# The instruction-counting QEMU plugin of the target benchmark.
+$(TGT)/insn_plugin.so: tests/target/insn_plugin.c
+	@mkdir -p $(@D)
+	$(CC) -O2 -shared -fPIC -Wall -Wextra -o $@ $<

@@ -7,7 +7,8 @@
  * brute force: for every sample k the 50 ms mean of the acceleration,
  * |v[k] - v[k-500]| / 0.05 s, with v = v0 before contact, maximised over k.
  * The predictor is fed the truth's exact state at each sample (what a
- * perfect kinematics module would measure) and must land on the truth to
+ * perfect kinematics module would measure; the measured ASI so far comes
+ * from the firmware ASI window fed the truth's acceleration) and must land on the truth to
  * within its own discretisation error: 1 ms grid, 2 semi-implicit Euler
  * steps (h = 0.5 ms) per grid interval. The method is first order, its
  * trajectory lags by about h/2 = 0.25 ms, which on a 60 ms rise to maximum
@@ -83,15 +84,16 @@ static outcome_t outcome(void)
 static int feed(predict_t *p, int k_trig, double *max_steps)
 {
     kin_result_t r;
-    double best = 0, asi_sofar = 0, tmax = 0;
+    static asi_t w;   /* the logger's ASI window, fed the truth's acceleration */
+    double best = 0, tmax = 0;
     int done = 0;
+    asi_init(&w, FS);
     memset(&r, 0, sizeof r);
     r.triggered = 1; r.crush_known = 1; r.pol = -1;
     *max_steps = 0;
     for (int k = 0; k < N; k++) {
-        double old = k >= 500 ? vs[k - 500] : V0;
-        double a = fabs(vs[k] - old) / 0.05 / (12.0 * CS_G);
-        if (a > asi_sofar) asi_sofar = a;
+        cs_real a3[CS_AXES] = {(cs_real)(acc[k] / CS_G), 0, 0};
+        asi_step(&w, a3);
         if (xs[k] > best) best = xs[k];
         if (!done && k > 0 && vs[k] <= 0) { done = 1; tmax = (k - 1 + vs[k - 1] / (vs[k - 1] - vs[k])) / FS; }
         if (k < k_trig) continue;
@@ -102,7 +104,7 @@ static int feed(predict_t *p, int k_trig, double *max_steps)
         r.crush_done = done;
         r.t_max_crush_s = (cs_real)tmax;
         double t_before = p->busy ? (double)p->s.t : -1;
-        predict_step(p, &r, (cs_real)asi_sofar);
+        predict_step(p, &r, &w);
         if (t_before >= 0 && p->busy) {
             double steps = ((double)p->s.t - t_before) / (double)p->grid_dt * PREDICT_SUBSTEPS;
             if (steps > *max_steps) *max_steps = steps;

@@ -14,7 +14,9 @@
  * quiet sample (the vehicle was at rest relative to its travel there; contact
  * lies between it and the next sample), and the integrals already hold
  * everything since it. Every tick, trigger included, is O(1): nothing loops
- * over past samples. Pre-trigger float work is bounded: the integrals restart
+ * over past samples, and there is no sample buffer at all
+ * (tests/core_o1_test.sh counts the trigger tick's instructions after 27 and
+ * after 800 pre-trigger samples: the same). Pre-trigger float work is bounded: the integrals restart
  * at each quiet sample, and a non-quiet run longer than max_pre_n samples
  * (an offset or vibration above onset_g) restarts them too, so they never
  * integrate a long record.
@@ -22,13 +24,20 @@
  * Levels (kin_config_default, all configurable): onset_g 0.2 g is about
  * 6 sigma of a crash accelerometer's noise after CFC 180 (NHTSA 10146: 0.11 g
  * rms raw at 2.8 kHz bandwidth, ~0.035 g after CFC 180) yet only a fraction
- * of a millisecond into any barrier pulse; the onset error is the time the
- * pulse takes to rise through onset_g (a 20 g, 100 ms half-sine: 0.3 ms), and
- * what the integrals miss is below onset_g * that time. A lone noise spike
- * above onset_g costs nothing: the next quiet sample restarts the integrals; trigger_g 3 g is out of reach of driving and braking
- * (< 1.5 g) yet reached within milliseconds of contact; trigger_n = 0.5 ms
- * rejects single-sample spikes. The trigger level only decides *whether* an
- * impact happened; *when* it began comes from onset_g.
+ * of a millisecond into any barrier pulse. The onset is late by the time the
+ * pulse takes to rise through onset_g (a 20 g, 100 ms half-sine: 0.3 ms);
+ * the integrals miss less than onset_g times that, and crush misses v0 times
+ * it. A lone noise spike above onset_g costs nothing: the next quiet sample
+ * restarts the integrals. trigger_g 3 g is out of reach of driving and
+ * braking (< 1.5 g) yet reached within milliseconds of contact; trigger_n
+ * (0.5 ms) rejects single-sample spikes; sep_n is 5 ms, max_pre_n 100 ms.
+ * The trigger level only decides *whether* an impact happened; *when* it
+ * began comes from onset_g.
+ *
+ * Time base: sample indices count kin_step calls since kin_init; times are
+ * seconds after the onset sample. Behind a causal CFC the whole stream lags
+ * the raw signal by up to cfc_delay_s (CFC 180: 1.2 ms); since the onset is
+ * found in the same stream, times after onset are late by less than that.
  *
  * Integration (trapezoid, from the onset sample, in the float of the target):
  *   dv[n] = dv[n-1] + g*dt*(a[n-1] + a[n])/2         m/s, J211 sign

@@ -1,0 +1,84 @@
+/* test_logger_hal - the host HAL the logger replays through (hal/host):
+ * samples handed out in order with their flags, end of source, the store
+ * (erased to 0xFF, bounds), the console buffer, and real-time pacing (the
+ * replay of a 50 ms record cannot finish before 45 ms of wall time). */
+#define _POSIX_C_SOURCE 200809L
+#include <string.h>
+#include <time.h>
+#include "check.h"
+#include "hal_host.h"
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+int main(void)
+{
+    static double x[500], y[500], z[500];
+    static uint32_t flags[500];
+    for (int i = 0; i < 500; i++) { x[i] = -i; y[i] = 2 * i; z[i] = 0.5 * i; }
+    flags[7] = HAL_SAMPLE_OVERLOAD;
+    record_t r = {0};
+    r.n = 500;
+    r.dt_s = 1e-4;
+    r.axes = 3;
+    r.ch[REC_AX] = x; r.ch[REC_AY] = y; r.ch[REC_AZ] = z;
+    hal_source_t none;
+    CHECK(hal_source(&none) < 0, "no source before open");
+    hal_host_opts_t o = {15.0, 0, 0, flags};
+    CHECK(hal_host_open(&r, &o) == 0, "open");
+    hal_source_t src;
+    CHECK(hal_source(&src) == 0, "source");
+    CHECK_NEAR(src.rate_hz, 10000, 1e-3, "rate from the interval");
+    CHECK(src.axes == 3, "three axes");
+    CHECK_NEAR(src.v0_ms, 15.0, 0, "v0 handed over");
+    CHECK_NEAR(src.range_g, HAL_HOST_RANGE_G, 0, "default full scale");
+    hal_sample_t s;
+    int ok = 1, n = 0;
+    while (hal_sample_read(&s)) {
+        if (s.accel_g[0] != (cs_real)-n || s.accel_g[1] != (cs_real)(2 * n) || s.accel_g[2] != (cs_real)(0.5 * n))
+            ok = 0;
+        if (s.flags != (n == 7 ? HAL_SAMPLE_OVERLOAD : HAL_SAMPLE_OK)) ok = 0;
+        n++;
+    }
+    CHECK(ok && n == 500, "500 samples in order with their flags (%d)", n);
+    CHECK(hal_sample_read(&s) == 0, "the source stays ended");
+    CHECK(hal_host_position() == 500, "position");
+
+    uint8_t b[8] = {1, 2, 3, 4, 5, 6, 7, 8}, c[8];
+    CHECK(hal_store_size() == HAL_HOST_STORE, "store size");
+    CHECK(hal_host_store()[0] == 0xFF && hal_host_store()[HAL_HOST_STORE - 1] == 0xFF, "store erased to 0xFF");
+    CHECK(hal_store_write(100, b, 8) == 0 && hal_store_read(100, c, 8) == 0 && !memcmp(b, c, 8), "store round trip");
+    CHECK(hal_store_write(HAL_HOST_STORE - 4, b, 8) < 0, "write past the end refused");
+    CHECK(hal_store_read(HAL_HOST_STORE + 1, c, 1) < 0, "read past the end refused");
+    CHECK(hal_store_write(HAL_HOST_STORE - 8, b, 8) == 0, "write up to the end");
+
+    hal_out_write("abc", 3);
+    hal_out_write("de\n", 3);
+    size_t dropped;
+    CHECK(strcmp(hal_host_console(&dropped), "abcde\n") == 0 && dropped == 0, "console keeps the text");
+    static char big[HAL_HOST_OUT];
+    memset(big, 'x', sizeof big);
+    hal_out_write(big, sizeof big);
+    hal_host_console(&dropped);
+    CHECK(dropped == 6, "console overflow counted: %zu", dropped);
+
+    record_t one = {0};
+    one.n = 500;   /* 50 ms */
+    one.dt_s = 1e-4;
+    one.axes = 1;
+    one.ch[REC_AX] = x;
+    hal_host_opts_t rt = {0, 0, 1, NULL};
+    CHECK(hal_host_open(&one, &rt) == 0, "open realtime");
+    double t0 = now();
+    while (hal_sample_read(&s)) {}
+    double took = now() - t0;
+    CHECK(took >= 0.045, "realtime replay of 50 ms took %.4f s", took);
+    CHECK(hal_host_store()[100] == 0xFF, "store erased again at open");
+    hal_host_close();
+    CHECK(hal_sample_read(&s) == 0, "closed: no samples");
+    return check_done("test_logger_hal");
+}

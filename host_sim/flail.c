@@ -48,9 +48,12 @@ int flail_fly(flail_hit_t *h, const double *ax_g, const double *ay_g, const doub
     if (i0 >= n) return 0;
 
     for (size_t k = i0; k < n; k++) {
-        double w = yaw_dps ? yaw_dps[k] * DEG : 0.0;
-        if (k > i0) psi += 0.5 * dt_s * (w_prev + w);
-        double c = cos(psi), s = sin(psi);
+        double w = yaw_dps ? yaw_dps[k] * DEG : 0.0, c = 1.0, s = 0.0;
+        if (yaw_dps) {
+            if (k > i0) psi += 0.5 * dt_s * (w_prev + w);
+            c = cos(psi);
+            s = sin(psi);
+        }
         double ax = ax_g[k] * CS_G, ay = ay_g ? ay_g[k] * CS_G : 0.0;
         double gx = c * ax - s * ay, gy = s * ax + c * ay;   /* R(psi) a */
         if (k > i0) {
@@ -63,7 +66,9 @@ int flail_fly(flail_hit_t *h, const double *ax_g, const double *ay_g, const doub
         /* r = -R(-psi) P, r' = -R(-psi) U - psi' J r */
         double rx1 = -(c * px + s * py), ry1 = -(-s * px + c * py);
         double vx1 = -(c * ux + s * uy) + w * ry1, vy1 = -(-s * ux + c * uy) - w * rx1;
-        if (k > i0) {
+        /* a surface can be met inside this step only if the end is beyond
+         * it or the parabola turns inside the step (velocity changes sign) */
+        if (k > i0 && (fabs(rx1) >= dx_m || fabs(ry1) >= dy_m || vx * vx1 < 0.0 || vy * vy1 < 0.0)) {
             double tx = crossing(rx, vx, vx1, dt_s, dx_m);
             double ty = crossing(ry, vy, vy1, dt_s, dy_m);
             if (tx >= 0.0 || ty >= 0.0) {

@@ -26,13 +26,13 @@ void sev_opts_default(sev_opts_t *o)
 
 /* Filtered copies of the channels the figures need. */
 typedef struct {
-    double *a180[3], *yaw180, *ax60, *res180, *tmp, *crush;
+    double *a180[3], *yaw180, *ax60, *tmp, *crush;   /* tmp: scratch, then |a| (PHD), then dv */
 } chans_t;
 
 static void chans_free(chans_t *c)
 {
     for (int i = 0; i < 3; i++) free(c->a180[i]);
-    free(c->yaw180); free(c->ax60); free(c->res180); free(c->tmp); free(c->crush);
+    free(c->yaw180); free(c->ax60); free(c->tmp); free(c->crush);
 }
 
 /* EN 1317-1:1998: 50 ms moving means through the logger's own window. */
@@ -99,9 +99,9 @@ static void flail_figures(sev_result_t *s, chans_t *c, const record_t *r, size_t
         s->thiv_time_s = known(h.t_s + record_time(r, i0));
         for (size_t i = 0; i < r->n; i++) {
             double y = ay ? ay[i] : 0.0;
-            c->res180[i] = sqrt(c->a180[0][i] * c->a180[0][i] + y * y);
+            c->tmp[i] = sqrt(c->a180[0][i] * c->a180[0][i] + y * y);
         }
-        double phd = flail_max_mean(c->res180, r->n, h.after, dt, FLAIL_AVG_S, &at);
+        double phd = flail_max_mean(c->tmp, r->n, h.after, dt, FLAIL_AVG_S, &at);
         s->phd_g = at < r->n ? known(phd) : unknown("the record ends within 10 ms of the head impact");
     } else {
         snprintf(s->note[1], sizeof s->note[1],
@@ -237,7 +237,6 @@ int sev_compute(sev_result_t *s, const record_t *r, const sev_opts_t *o, char *e
     int bad = 0;
     for (int k = 0; k < axes; k++) bad |= !(c.a180[k] = malloc(r->n * sizeof(double)));
     bad |= !(c.ax60 = malloc(r->n * sizeof(double)));
-    bad |= !(c.res180 = malloc(r->n * sizeof(double)));
     bad |= !(c.tmp = malloc(r->n * sizeof(double)));
     bad |= !(c.crush = malloc(r->n * sizeof(double)));
     if (r->ch[REC_YAW]) bad |= !(c.yaw180 = malloc(r->n * sizeof(double)));

@@ -50,8 +50,10 @@ case_run() {
     sh tests/target/run.sh "$W/$name.tape" >"$W/$name.t" 2>"$W/$name.err"
     rc=$?
     [ $rc -eq 0 ] && pass || { flunk "$name: target run exit $rc: $(tail -2 "$W/$name.err")"; return 1; }
-    build/crashsim-f32 replay --json "$in" "$@" >"$W/$name.f" 2>/dev/null
-    build/crashsim replay --json "$in" "$@" >"$W/$name.d" 2>/dev/null
+    build/crashsim-f32 replay --json "$in" "$@" >"$W/$name.f" 2>"$W/$name.ferr" ||
+        flunk "$name: crashsim-f32 replay failed: $(head -2 "$W/$name.ferr")"
+    build/crashsim replay --json "$in" "$@" >"$W/$name.d" 2>"$W/$name.derr" ||
+        flunk "$name: crashsim replay failed: $(head -2 "$W/$name.derr")"
     grep -q '"triggered":true' "$W/$name.t" && pass || flunk "$name: no event on the target"
     cmp -s "$W/$name.t" "$W/$name.f" && pass || { flunk "$name: target JSON differs from crashsim-f32:"; diff "$W/$name.t" "$W/$name.f" | head -4; }
     for k in trigger_time_s asi_class asi delta_v_kmh max_crush_m; do

@@ -367,6 +367,16 @@ static void test_refusals(void)
     r = make(10000.0, -0.3, -0.01, half_sine, NULL, NULL, NULL, p);
     CHECK(sev_compute(&s, &r, &o, err, sizeof err) == -1, "nothing after t = 0 refused: %s", err);
     record_free(&r);
+    /* 100 kHz: beyond the logger window's capacity for the 1998 ASI (said,
+     * with the way out), every other figure and the 2010 ASI computed */
+    r = make(100000.0, -0.02, 0.2, half_sine, NULL, NULL, NULL, p);
+    CHECK(sev_compute(&s, &r, &o, err, sizeof err) == 0, "100 kHz runs");
+    CHECK(isnan(s.asi.v) && s.asi.why && strstr(s.asi.why, "2010") && s.asi_class == NULL,
+          "100 kHz: 1998 ASI null, reason names --asi-method 2010");
+    CHECK_REL(s.delta_v_kmh.v, 2.0 * 30.0 * G * 0.080 / PI * 3.6, 1e-4, "100 kHz: delta-V");
+    o.asi_method = 2010;
+    CHECK(sev_compute(&s, &r, &o, err, sizeof err) == 0 && s.asi.why == NULL && s.asi.v > 2.0, "100 kHz: 2010 ASI");
+    record_free(&r);
 }
 
 /* Thesis Table F.2, full-scale Ford Taurus test at 56 km/h: t_m = 0.0723 s,

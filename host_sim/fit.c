@@ -15,7 +15,7 @@
 #define SEED_LM_EVALS 200     /* quick polish of each seed */
 #define DE_SHARE 70           /* % of what is left that goes to DE */
 #define POLISH_EVALS 600      /* each final polish */
-#define LM_RESTARTS 4         /* perturbed restarts of the polish without gain */
+#define LM_RESTARTS 8         /* perturbed restarts of the polish without gain */
 
 typedef struct {
     const fit_opts_t *o;
@@ -280,8 +280,10 @@ static void run_default(ctx_t *c, const double *zs, int ns, double *zbest, doubl
         left = budget - c->evals;
         polish(c, start, left < POLISH_EVALS ? left : POLISH_EVALS, zbest, fbest);
         fails = *fbest < before * (1 - 1e-9) ? 0 : fails + 1;
-        /* Restart near the best: a small kick in every coordinate. */
-        double kick = round % 2 ? 0.02 : 0.005;
+        /* Restart near the best (basin hopping): a kick in every coordinate,
+         * cycling from a nudge to a tenth of the range. */
+        static const double kicks[4] = {0.005, 0.02, 0.05, 0.1};
+        double kick = kicks[round % 4];
         for (int j = 0; j < nf; j++) start[j] = opt_gauss_in(&p, &g, j, zbest[j], kick * (c->hi[j] - c->lo[j]));
     }
 }

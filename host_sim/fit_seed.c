@@ -8,7 +8,7 @@
 
 /* Breakpoints as shares of the upper knot: dense near 0, where the first
  * crush happens fast, and up to just below the top. */
-static const double grid[] = {0.03, 0.07, 0.12, 0.2, 0.3, 0.42, 0.55, 0.68, 0.8, 0.92};
+static const double grid[] = {0.02, 0.05, 0.09, 0.14, 0.2, 0.27, 0.35, 0.44, 0.54, 0.64, 0.74, 0.83, 0.9, 0.95, 0.985};
 #define NG ((int)(sizeof grid / sizeof grid[0]))
 #define NPAIR (NG * (NG - 1) / 2)
 
@@ -49,6 +49,13 @@ typedef struct {
     double sol[8];
     int xp, vp;
 } cand_t;
+
+static int by_cost(const void *a, const void *b)
+{
+    const cand_t *p = a, *q = b;
+    if (p->cost != q->cost) return p->cost < q->cost ? -1 : 1;
+    return p->xp != q->xp ? p->xp - q->xp : p->vp - q->vp; /* a total order: same on every libc */
+}
 
 int fit_seed_pwl(const model_t *m, const pulse_t *p, double *seeds, int max_seeds)
 {
@@ -95,8 +102,8 @@ int fit_seed_pwl(const model_t *m, const pulse_t *p, double *seeds, int max_seed
         cross(Gvv[q], V, V, nr);
         dot(hv[q], V, f, nr);
     }
-    cand_t *best = malloc(sizeof(cand_t) * (size_t)max_seeds);
-    int nbest = 0;
+    cand_t *all = malloc(sizeof(cand_t) * (size_t)np * np);
+    int nall = 0;
     for (int xq = 0; xq < np; xq++) {
         double Gxx[16], hx[4];
         basis(Xb, xs, nr, grid[pa[xq]] * cm, grid[pb[xq]] * cm, cm, extrap);
@@ -121,19 +128,25 @@ int fit_seed_pwl(const model_t *m, const pulse_t *p, double *seeds, int max_seed
                 for (int j = 0; j < 8; j++) gx += G[i * 8 + j] * x[j];
                 c += x[i] * gx - 2 * h[i] * x[i];
             }
-            /* Insert into the sorted list of the best. */
-            int pos = nbest;
-            while (pos > 0 && best[pos - 1].cost > c) pos--;
-            if (pos >= max_seeds) continue;
-            int last = nbest < max_seeds ? nbest : max_seeds - 1;
-            memmove(best + pos + 1, best + pos, sizeof(cand_t) * (size_t)(last - pos));
-            best[pos].cost = c;
-            memcpy(best[pos].sol, x, sizeof x);
-            best[pos].xp = xq;
-            best[pos].vp = vq;
-            if (nbest < max_seeds) nbest++;
+            cand_t *q = &all[nall++];
+            q->cost = c;
+            memcpy(q->sol, x, sizeof x);
+            q->xp = xq;
+            q->vp = vq;
         }
     }
+    /* The best, but at most two per breakpoint pair of either curve: the
+     * neighbours of one grid point are nearly the same start. */
+    qsort(all, (size_t)nall, sizeof *all, by_cost);
+    cand_t *best = malloc(sizeof(cand_t) * (size_t)max_seeds);
+    int nbest = 0, used_x[NPAIR] = {0}, used_v[NPAIR] = {0};
+    for (int i = 0; i < nall && nbest < max_seeds; i++) {
+        if (used_x[all[i].xp] >= 2 || used_v[all[i].vp] >= 2) continue;
+        used_x[all[i].xp]++;
+        used_v[all[i].vp]++;
+        best[nbest++] = all[i];
+    }
+    free(all);
     for (int s = 0; s < nbest; s++) {
         double *q = seeds + (size_t)s * k->n_params;
         memcpy(q, m->p, sizeof(double) * (size_t)k->n_params);

@@ -39,12 +39,15 @@ set -- $(run three "$W/three.tape"); n3=$1; avg3=$2; worst3=$3; at3=$4
 set -- $(run three_p "$W/three_p.tape"); avgp=$2; worstp=$3; atp=$4
 set -- $(run nhtsa "$W/nhtsa.tape"); avg1=$2; worst1=$3
 total=$(awk '$1 == "total" { print $2 }' "$W/three.prof")
+sh tests/target/run.sh "$W/three.tape" --paced >/dev/null 2>"$W/paced.err"
+over=$(sed -n 's/.* overruns \([0-9]*\) .*/\1/p' "$W/paced.err")
 
 echo "target: Cortex-M4F image (arm-none-eabi-gcc -O2, hard float, -ffp-contract=off) on qemu-system-arm mps2-an386 -icount shift=0"
 echo "  3-axis pipeline at 10 kHz, $n3 samples, one crash (50 km/h):"
 echo "    instructions per sample (average, timer 0):   $avg3"
 echo "    worst single tick:                            $worst3 (sample $at3, +-40)"
 echo "    with prediction (Table F.1 model): average    $avgp, worst tick $worstp (sample $atp)"
+echo "  paced at 10 kHz by timer 1 (WFI between samples): ${over:-?} overruns in $n3 ticks"
 echo "  1-axis NHTSA 10146 recording: average $avg1, worst tick $worst1"
 echo "  whole run by the instruction-count plugin: $total instructions (startup, design, tape reading and report included)"
 echo "  where the 3-axis run's instructions go (per sample, plugin):"

@@ -38,7 +38,13 @@ echo "  flash $flash of $flash_budget bytes ($(pct $flash $flash_budget))"
 echo "  RAM   $ram of $ram_budget bytes static ($(pct $ram $ram_budget)), + event store $evstore + stack $stack reserved = $((ram + evstore + stack))"
 echo "  core  flash $core_flash of goal $core_flash_goal, RAM (logger state) $core_ram of goal $core_ram_goal"
 [ "$mode" = full ] || exit 0
+dump=$(dirname "$elf")/stack_usage.txt
+rm -f "$dump"
+rc=0
 ${ARM_OBJDUMP:-arm-none-eabi-objdump} -d "$elf" |
-    awk -f tests/target/stack_check.awk -v budget="$stack_budget" \
+    awk -f tests/target/stack_check.awk -v budget="$stack_budget" -v dump="$dump" \
         -v roots="Reset_Handler" -v irqs="Fault_Handler Timer1_Handler" \
-        $(find "$(dirname "$elf")" -name '*.su' ! -path '*/tests/*') -
+        $(find "$(dirname "$elf")" -name '*.su' ! -path '*/tests/*') - || rc=$?
+echo "every function's frame and worst chain (bytes): $dump ($(($(wc -l <"$dump") - 1)) functions); the deepest:"
+sed -n 1,9p "$dump" | sed 's/^/  /'
+exit $rc

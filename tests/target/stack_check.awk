@@ -14,7 +14,8 @@
 # the FPU exception frame (26 words). A cycle (recursion), an indirect call
 # (blx rN) or a dynamic frame makes the bound unknown: reported, and failing.
 # Prints the worst chain and "stack: worst W of budget B bytes"; exits 1 when
-# W > B or the bound is unknown.
+# W > B or the bound is unknown. With -v dump=FILE, FILE lists every function
+# of the image with its own frame and its worst chain, deepest first.
 function su_frame(line,   n, parts, name, f) {
     n = split(line, parts, "\t")
     name = parts[1]; sub(/.*:/, "", name)
@@ -100,6 +101,12 @@ END {
     printf "worst call chain from %s: %d bytes%s\n", topr, top, chain(topr)
     if (itop > 0)
         printf "worst exception on top: %s, %d bytes + %d bytes exception frame%s\n", itopr, itop, exc, chain(itopr)
+    if (dump != "") {      # every function: its frame and its worst chain
+        printf "%8s %8s  %s\n", "frame", "chain", "function" > dump
+        close(dump)
+        for (f in funcs) { worst(f); printf "%8d %8d  %s\n", frame(f), memo[f], f | "sort -k2,2nr -k3 >> " dump }
+        close("sort -k2,2nr -k3 >> " dump)
+    }
     printf "stack: worst %d of budget %d bytes\n", total, budget
     if (unknown != "") { printf "stack bound unknown:%s\n", unknown; exit 1 }
     if (total > budget + 0) { printf "stack budget exceeded\n"; exit 1 }

@@ -61,6 +61,20 @@ static int32_t odd_sample(asi_t *w, int axis, cs_real v)
     return w->q[axis][(w->pos == 0 ? w->n : w->pos) - 1];
 }
 
+/* A window sum as cs_real. The M4F has no 64-bit conversion instruction
+ * (libgcc's __aeabi_l2f costs some 30 instructions); a sum that fits in 32
+ * bits (|mean| < 65 g at 10 kHz) takes the one-instruction path, with the
+ * same result: both round the same integer to nearest. */
+static inline cs_real sum_real(int64_t s)
+{
+#if defined(__ARM_FP) && !defined(CS_REAL_DOUBLE)
+    int32_t lo = (int32_t)s;
+    if (lo == s)
+        return (cs_real)lo;
+#endif
+    return (cs_real)s;
+}
+
 /* One axis: the new count in, the oldest out; returns its ratio to the limit. */
 static inline cs_real push(asi_t *w, int i, uint32_t p, cs_real a)
 {
@@ -70,7 +84,7 @@ static inline cs_real push(asi_t *w, int i, uint32_t p, cs_real a)
     int64_t s = w->sum[i] + ((int64_t)q - w->q[i][p]);
     w->sum[i] = s;
     w->q[i][p] = q;
-    return (cs_real)s * w->inv[i];
+    return sum_real(s) * w->inv[i];
 }
 
 void asi_step(asi_t *w, const cs_real a_g[CS_AXES])

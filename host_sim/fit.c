@@ -11,7 +11,7 @@
 #include "opt.h"
 
 #define MAX_SEEDS 12          /* equation-error seeds kept */
-#define DEFAULT_EVALS 12000   /* FIT_DEFAULT budget, all stages */
+#define EVALS_PER_PARAM 1000  /* FIT_DEFAULT budget, all stages, per free parameter */
 #define SEED_LM_EVALS 200     /* quick polish of each seed */
 #define DE_SHARE 70           /* % of what is left that goes to DE */
 #define POLISH_EVALS 600      /* each final polish */
@@ -22,6 +22,7 @@ typedef struct {
     const model_kind_t *k;
     double p[MODEL_MAX_PARAMS];      /* working parameters (inputs fixed) */
     int nf, idx[OPT_MAX_N], logp[OPT_MAX_N];
+    int ngr, gr[OPT_MAX_N][3], grn[OPT_MAX_N]; /* knot groups kept in order (search indices) */
     double lo[OPT_MAX_N], hi[OPT_MAX_N]; /* search coordinates */
     int n_ch, mass[2];
     double sign[2];
@@ -55,11 +56,43 @@ void fit_inputs_from_pulse(model_t *m, const pulse_t *p)
     set_param(m, "cm_m", p->max_crush_m);
 }
 
-/* Search coordinate <-> parameter. */
+/* Search coordinate <-> parameter. The free knots of a curve are sorted, so
+ * that every point of the box is a valid model (the search need not learn
+ * the order x1 < x2 < cm; swapping two knots names the same curve). */
 static void to_params(const ctx_t *c, const double *z, double *p)
 {
     memcpy(p, c->p, sizeof(double) * (size_t)c->k->n_params);
     for (int j = 0; j < c->nf; j++) p[c->idx[j]] = c->logp[j] ? pow(10, z[j]) : z[j];
+    for (int g = 0; g < c->ngr; g++) {
+        double v[3];
+        int n = c->grn[g];
+        for (int a = 0; a < n; a++) v[a] = p[c->idx[c->gr[g][a]]];
+        for (int a = 1; a < n; a++)
+            for (int b = a; b > 0 && v[b] < v[b - 1]; b--) { double t = v[b]; v[b] = v[b - 1]; v[b - 1] = t; }
+        for (int a = 0; a < n; a++) p[c->idx[c->gr[g][a]]] = v[a];
+    }
+}
+
+/* Knot groups by name: PREFIXx1_m, PREFIXx2_m, PREFIXcm_m and PREFIXv1_ms,
+ * PREFIXv2_ms, PREFIXvmax_ms; only the free members, in knot order. */
+static void find_groups(ctx_t *c)
+{
+    static const char *const sets[2][3] = {{"x1_m", "x2_m", "cm_m"}, {"v1_ms", "v2_ms", "vmax_ms"}};
+    for (int j = 0; j < c->nf; j++) {
+        const char *nm = c->k->params[c->idx[j]].name;
+        for (int s = 0; s < 2; s++) {
+            size_t ln = strlen(nm), ls = strlen(sets[s][0]);
+            if (ln < ls || strcmp(nm + ln - ls, sets[s][0])) continue;
+            int n = 0, *g = c->gr[c->ngr];
+            for (int a = 0; a < 3; a++) {
+                char full[96];
+                snprintf(full, sizeof full, "%.*s%s", (int)(ln - ls), nm, sets[s][a]);
+                for (int q = 0; q < c->nf; q++)
+                    if (!strcmp(c->k->params[c->idx[q]].name, full)) g[n++] = q;
+            }
+            if (n >= 2) c->grn[c->ngr++] = n;
+        }
+    }
 }
 
 static void to_coords(const ctx_t *c, const double *p, double *z)
@@ -170,6 +203,7 @@ static int setup(ctx_t *c, const fit_opts_t *o, char *err, size_t errlen)
         c->nf++;
     }
     if (c->nf == 0) { snprintf(err, errlen, "fit: no free parameter"); return -1; }
+    find_groups(c);
     if (!o->ch[0]) { snprintf(err, errlen, "fit: no channel"); return -1; }
     c->n_ch = o->ch[1] ? 2 : 1;
     c->n = o->ch[0]->n;
@@ -250,7 +284,7 @@ static void polish(ctx_t *c, const double *start, long evals, double *zbest, dou
  * perturbed restarts. */
 static void run_default(ctx_t *c, const double *zs, int ns, double *zbest, double *fbest)
 {
-    long budget = c->o->max_evals > 0 ? c->o->max_evals : DEFAULT_EVALS;
+    long budget = c->o->max_evals > 0 ? c->o->max_evals : EVALS_PER_PARAM * (long)c->nf;
     int nf = c->nf;
     double *pool = malloc(sizeof(double) * (size_t)(2 * ns + 1) * nf);
     int np = 0;

@@ -6,7 +6,7 @@
 # (integrated here with awk, independently of crashsim), determinism per
 # seed, and clean failures (exit status, nothing on stdout, no file).
 . tests/cli_lib.sh
-CS=build/crashsim
+CS=${CS:-build/crashsim}
 REC=tests/data/nhtsa-10146/v10146.EV5
 d=$(mktemp -d); trap 'rm -rf "$d"' EXIT
 
@@ -53,6 +53,102 @@ $CS fit --model pwlpm $REC --optimizer ga --evals 2000 --json >"$d/g.json" 2>/de
 # --set fixes a fitted parameter
 $CS fit --model pwlpm $REC --set x1_m=0.2 --json >"$d/x.json" 2>/dev/null && grep -q '"x1_m": 0.2,' "$d/x.json" \
     && grep -q '"free": 11' "$d/x.json" && pass || flunk "--set x1_m=0.2 fixes x1_m"
+
+# --- two channels: occupant and vtv, recordings simulated from known models -
+# record FILE.sim.csv COLUMN SIGN SEED > FILE.csv: a channel with 20 ms of
+# pre-impact and 2 g of white noise (awk's seeded rand).
+record() {
+    awk -F, -v col=$2 -v sg=$3 -v seed=$4 'BEGIN { srand(seed); print "time_s,accel_g";
+        for (i = -200; i < 0; i++) printf "%.4f,%.5f\n", i * 1e-4, 2 * g() }
+        function g() { return sqrt(-2 * log(1 - rand())) * cos(6.283185307 * rand()) }
+        NR > 1 { printf "%.4f,%.5f\n", $1, sg * $col + 2 * g() }' "$1"
+}
+field() { # field JSON MASS KEY: a value of mass number MASS (1-based) in simulate's JSON
+    sed -E 's/.*"masses": \[([^]]*)\].*/\1/; s/\}, \{/\n/g' "$1" | sed -n "$2p" | sed -E "s/.*\"$3\": ([-0-9.eE+]+).*/\1/"
+}
+near() { [ -n "$1" ] && [ -n "$2" ] && awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { exit !(a - b <= t && b - a <= t) }'; }
+cat >"$d/occ.model" <<'M'
+model = occupant
+mass_kg = 1500
+occupant_kg = 75
+v0_kmh = 56
+k1 = 1.5e5
+k2 = 4e5
+k3 = 6e5
+k4 = 1e6
+x1_m = 0.12
+x2_m = 0.30
+cm_m = 0.45
+c1 = 9e4
+c2 = 5e4
+c3 = 3e4
+c4 = 1.5e4
+v1_ms = 4
+v2_ms = 10
+vcal_kmh = 56
+slack_m = 0.05
+rk1 = 2e4
+rk2 = 4e4
+rk3 = 6e4
+rk4 = 8e4
+rx1_m = 0.05
+rx2_m = 0.15
+rcm_m = 0.3
+rc1 = 500
+rc2 = 800
+rc3 = 1000
+rc4 = 1200
+rv1_ms = 2
+rv2_ms = 5
+rvmax_ms = 10
+M
+$CS simulate "$d/occ.model" --t-end 0.2 -o "$d/occ.sim.csv" --json >"$d/occ.truth.json"
+record "$d/occ.sim.csv" 4 1 5 >"$d/veh.csv"
+record "$d/occ.sim.csv" 7 1 6 >"$d/occ.csv"
+$CS fit --model occupant "$d/veh.csv" --occupant "$d/occ.csv" --mass 1500 --v0 56 --set occupant_kg=75 \
+    --json -o "$d/occ.fit" >"$d/occ.fit.json" 2>/dev/null && grep -q '"metrics_occupant": {' "$d/occ.fit.json" \
+    && pass || flunk "occupant fit to two channels"
+$CS simulate "$d/occ.fit" --json >"$d/occ.fitsim.json" 2>/dev/null
+for m in 1 2; do
+    near "$(field "$d/occ.fitsim.json" $m max_crush_m)" "$(field "$d/occ.truth.json" $m max_crush_m)" 0.01 && pass \
+        || flunk "occupant: mass $m crush $(field "$d/occ.fitsim.json" $m max_crush_m) vs truth $(field "$d/occ.truth.json" $m max_crush_m)"
+    near "$(field "$d/occ.fitsim.json" $m t_max_crush_s)" "$(field "$d/occ.truth.json" $m t_max_crush_s)" 0.002 && pass \
+        || flunk "occupant: mass $m time of crush"
+done
+cat >"$d/vtv.model" <<'M'
+model = vtv
+bullet_kg = 1500
+target_kg = 1200
+v0_kmh = 50
+target_kmh = -50
+k1 = 3e5
+k2 = 8e5
+k3 = 1.2e6
+k4 = 2e6
+x1_m = 0.15
+x2_m = 0.4
+cm_m = 0.8
+c1 = 9e4
+c2 = 5e4
+c3 = 3e4
+c4 = 1.5e4
+v1_ms = 8
+v2_ms = 20
+vcal_kmh = 100
+M
+$CS simulate "$d/vtv.model" --t-end 0.2 -o "$d/vtv.sim.csv" --json >"$d/vtv.truth.json"
+record "$d/vtv.sim.csv" 4 1 7 >"$d/bul.csv"
+record "$d/vtv.sim.csv" 7 -1 8 >"$d/tgt.csv"   # the target's own frame: head-on
+$CS fit --model vtv "$d/bul.csv" --target "$d/tgt.csv" --mass 1500 --v0 50 --target-mass 1200 --target-v0 50 \
+    --json -o "$d/vtv.fit" >"$d/vtv.fit.json" 2>/dev/null && grep -q '"metrics_target": {' "$d/vtv.fit.json" \
+    && pass || flunk "vtv fit to bullet and target"
+$CS simulate "$d/vtv.fit" --json >"$d/vtv.fitsim.json" 2>/dev/null
+for m in 1 2; do
+    near "$(field "$d/vtv.fitsim.json" $m max_crush_m)" "$(field "$d/vtv.truth.json" $m max_crush_m)" 0.01 && pass \
+        || flunk "vtv: mass $m crush $(field "$d/vtv.fitsim.json" $m max_crush_m) vs truth $(field "$d/vtv.truth.json" $m max_crush_m)"
+    near "$(field "$d/vtv.fitsim.json" $m rebound_kmh)" "$(field "$d/vtv.truth.json" $m rebound_kmh)" 1.0 && pass \
+        || flunk "vtv: mass $m rebound"
+done
 
 # --- failures: status, nothing on stdout, no file ---------------------------
 fails() { # fails STATUS ARGS...: exit STATUS, empty stdout, no output file

@@ -56,6 +56,8 @@ int logger_init(logger_t *lg, const logger_cfg_t *c)
         lg->f[a] = 0;
     }
     lg->delay_s = (cs_real)cfc_delay_s(&lg->coef, fs);
+    lg->t_base = c->t0_s - (double)lg->delay_s;
+    lg->inv_fs = 1.0 / fs;
     lg->state = LOGGER_ARMED;
     lg->ended = 0;
     lg->n = 0;
@@ -168,8 +170,8 @@ static uint32_t put_fixed(char *p, cs_real x, int dec, int plus)
     for (int i = 0; i < dec; i++) scale *= 10u;   /* dec <= 4 */
     if (x < 0) { p[n++] = '-'; x = -x; }
     else if (plus) p[n++] = '+';
-    double v = (double)x * (double)scale + 0.5;
-    if (!(v < 4e9)) return n + put_str(p + n, "overflow");
+    cs_real v = x * (cs_real)scale + (cs_real)0.5;   /* no soft double on the target */
+    if (!(v < (cs_real)4e9)) return n + put_str(p + n, "overflow");
     uint32_t u = (uint32_t)v;
     n += put_uint(p + n, u / scale);
     if (dec) {
@@ -262,43 +264,70 @@ static void start_event(logger_t *lg)
     }
 }
 
-/* Freeze the figures (first REPORT tick): O(1). */
+/* The tick that closes the event: copies only (the figures must not move
+ * while the report is written; the chain keeps running meanwhile). */
 static void freeze(logger_t *lg, int reason)
 {
-    static const logger_report_t none;
-    const kin_result_t *k = kin_result(&lg->kin);
+    lg->snap = *kin_result(&lg->kin);
+    lg->snap_asi = asi_max(&lg->asi);
+    lg->snap_asi_start = lg->asi.max_index - (lg->asi.n - 1u);
+    lg->snap_reason = (uint8_t)reason;
+    lg->report.samples = lg->n;
+    lg->report.event_samples = lg->n - lg->event_start;
+    lg->report.faults = lg->faults;
+    lg->report.event_faults = lg->event_faults;
+    lg->report.fault_kinds = lg->fault_kinds;
+    lg->report.pulse_n = lg->pulse_n;
+    lg->step = 0;
+}
+
+/* Report step 0: the figures that need no arithmetic. */
+static void fill_report(logger_t *lg)
+{
+    const kin_result_t *k = &lg->snap;
     logger_report_t *r = &lg->report;
-    double fs = (double)lg->cfg.rate_hz;
-    double onset = lg->cfg.t0_s + (double)k->onset_index / fs - (double)lg->delay_s;
-    *r = none;
     r->seq = lg->seq;
     r->triggered = 1;
-    r->samples = lg->n;
+    r->stored = 0;
     r->onset_index = k->onset_index;
     r->trigger_index = k->trigger_index;
-    r->event_samples = lg->n - lg->event_start;
-    r->faults = lg->faults;
-    r->event_faults = lg->event_faults;
-    r->fault_kinds = lg->fault_kinds;
-    r->end_reason = (uint8_t)reason;
+    r->end_reason = lg->snap_reason;
     r->axes = lg->cfg.axes;
     r->crush_known = k->crush_known;
     r->separated = k->separated;
     r->rate_hz = lg->cfg.rate_hz;
     r->v0_kmh = lg->cfg.v0_ms * (cs_real)3.6;
-    r->trigger_time_s = (cs_real)onset;
-    r->asi = asi_max(&lg->asi);
-    r->asi_time_s = (cs_real)(lg->cfg.t0_s + asi_max_start_s(&lg->asi) - (double)lg->delay_s);
+    r->asi = lg->snap_asi;
     copy_class(r->asi_class, asi_class(r->asi));
     r->delta_v_kmh = k->delta_v_kmh;
     r->max_crush_m = k->crush_known ? k->max_crush_m : (cs_real)0;
-    r->t_max_crush_s = k->crush_known ? (cs_real)(onset + (double)k->t_max_crush_s) : (cs_real)0;
     r->peak_g = k->peak_g;
-    r->t_peak_s = (cs_real)(onset + (double)k->t_peak_s);
     r->rebound_kmh = k->crush_known ? -k->rebound_kmh : (cs_real)0;
     r->delay_s = lg->delay_s;
-    r->pulse_n = lg->pulse_n;
     r->pulse_decim = lg->pulse_decim;
+}
+
+/* Report steps 1-3: times, in double for hours-long runs (a float of t at
+ * 3600 s resolves 0.24 ms), multiplications only (no soft division). */
+static void report_times(logger_t *lg, uint32_t step)
+{
+    const kin_result_t *k = &lg->snap;
+    logger_report_t *r = &lg->report;
+    if (step == 1) {
+        lg->onset_abs = lg->t_base + (double)k->onset_index * lg->inv_fs;
+        r->trigger_time_s = (cs_real)lg->onset_abs;
+    } else if (step == 2) {
+        r->asi_time_s = (cs_real)(lg->t_base + (double)lg->snap_asi_start * lg->inv_fs);
+    } else {
+        r->t_max_crush_s = k->crush_known ? (cs_real)(lg->onset_abs + (double)k->t_max_crush_s) : (cs_real)0;
+        r->t_peak_s = (cs_real)(lg->onset_abs + (double)k->t_peak_s);
+    }
+}
+
+/* Report step 4: predictions. */
+static void report_predictions(logger_t *lg)
+{
+    logger_report_t *r = &lg->report;
     /* PREDICT HOOK: at_s stays time after contact; the predicted time of
      * maximum crush goes to the report's time base (float add: no soft
      * double in this tick) */
@@ -307,7 +336,12 @@ static void freeze(logger_t *lg, int reason)
         r->pred[i] = *predict_get(&lg->pred, i);
         r->pred[i].t_max_crush_s += r->trigger_time_s;
     }
+}
 
+/* Report step 5: the summary words of the event record. */
+static void serialise(logger_t *lg)
+{
+    const logger_report_t *r = &lg->report;
     uint32_t *w = lg->words + 4;
     w[LREC_SAMPLES] = r->samples;
     w[LREC_ONSET] = r->onset_index;
@@ -343,7 +377,6 @@ static void freeze(logger_t *lg, int reason)
     lg->words[0] = LOGGER_REC_MAGIC;
     lg->words[1] = LOGGER_REC_VERSION | (uint32_t)LOGGER_REC_WORDS << 16;
     lg->words[2] = lg->seq;
-    lg->step = 0;
 }
 
 #define SUMMARY_CHUNKS ((LREC_SUMMARY_WORDS + 7) / 8)
@@ -352,6 +385,11 @@ static void freeze(logger_t *lg, int reason)
 static int report_step(logger_t *lg)
 {
     uint32_t s = lg->step++;
+    if (s == 0) { fill_report(lg); return 0; }
+    if (s <= 3) { report_times(lg, s); return 0; }
+    if (s == 4) { report_predictions(lg); return 0; }
+    if (s == 5) { serialise(lg); return 0; }
+    s -= 6;
     if (s < SUMMARY_CHUNKS) {
         uint32_t from = 4u + 8u * s, left = LOGGER_REC_WORDS - from;
         store_words(lg, from, left < 8u ? left : 8u, 1);

@@ -33,8 +33,11 @@
  * logger_init, report.event_faults those inside the event.
  *
  * Bounded work: each tick does one sample through the chain (O(1) in every
- * module) plus at most one REPORT step (one store write of <= 32 bytes or one
- * field of console text). Nothing loops over a buffer in any tick.
+ * module) plus at most one REPORT step: the closing tick only snapshots the
+ * results (copies); then one step per tick converts one or two times (the
+ * only double arithmetic, no division), fills the report, serialises it,
+ * writes one store chunk of <= 32 bytes, or one field of console text.
+ * Nothing loops over a buffer in any tick.
  *
  * Event record (binary, version LOGGER_REC_VERSION, little-endian 32-bit
  * words; one LOGGER_SLOT_BYTES slot per event, slot = (seq - 1) mod slots):
@@ -172,6 +175,15 @@ typedef struct {
     uint32_t pulse_n, pulse_decim, pulse_phase;
     uint32_t fl_a, fl_b;         /* Fletcher-32 running sums */
     uint32_t step;               /* REPORT progress */
+    /* Snapshot taken in the tick that closes the event (copies only); the
+     * report is built from it over the next REPORT ticks, while the filters
+     * and windows keep running on new samples. */
+    kin_result_t snap;
+    cs_real snap_asi;
+    uint64_t snap_asi_start;     /* first sample of the ASI window */
+    uint8_t snap_reason;
+    double t_base, inv_fs;       /* t0 - filter delay, 1 / rate: times = t_base + i * inv_fs */
+    double onset_abs;            /* time of the onset in the report's base */
     uint32_t words[LOGGER_REC_WORDS];
     char line[160];
     uint32_t line_n;

@@ -83,9 +83,7 @@ static void start(predict_t *p, const kin_result_t *r, uint32_t k, cs_real asi_s
         p->s.dmax[e] = d > 0 ? d : 0;
     }
     lpm_eval(&p->s, m);
-    for (uint32_t i = 0; i <= p->win; i++)   /* oldest (j - W) first */
-        p->fw[i] = hist_at(p, (int64_t)j - (int64_t)p->win + (int64_t)i);
-    p->fpos = 0;
+    p->j0 = p->fj = j;
     p->t_end = (cs_real)PREDICT_HORIZON_S;
     p->asi_meas = asi_so_far;
     p->asi_max = 0;
@@ -116,7 +114,8 @@ static int advance(predict_t *p)
 {
     const lpm_model_t *m = p->m;
     cs_real v, dv, a;
-    uint32_t ring = p->win + 1, partner = p->fpos + 1 == ring ? 0 : p->fpos + 1;
+    uint32_t ring = p->win + 1, j = ++p->fj;
+    int64_t q = (int64_t)j - (int64_t)p->win;   /* the point W grid intervals back */
 
     lpm_step(&p->s, m, p->grid_dt, PREDICT_SUBSTEPS);
     v = p->s.v[0];
@@ -126,11 +125,11 @@ static int advance(predict_t *p)
         p->best_t = p->s.t - p->grid_dt * (-v) / (p->v_prev - v);
     }
     p->v_prev = v;
-    /* the ring holds points j-W .. j: the new point j+1 pairs with j+1-W,
-     * and takes the slot of j-W, which no window needs any more */
-    dv = v - p->fw[partner];
-    p->fw[p->fpos] = v;
-    p->fpos = partner;
+    /* q is measured (hist: the logger records one grid point per G ticks
+     * while the forecast runs ahead, so hist never overwrites a point the
+     * forecast still needs) or modelled (fw, by grid index) */
+    dv = v - (q <= (int64_t)p->j0 ? hist_at(p, q) : p->fw[(uint32_t)q % ring]);
+    p->fw[j % ring] = v;
     a = (dv < 0 ? -dv : dv) * p->asi_k;
     if (a > p->asi_max) p->asi_max = a;
     return (p->peaked && p->s.acc[0] == 0) || p->s.t >= p->t_end;

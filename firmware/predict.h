@@ -33,8 +33,10 @@
  * A prediction falls due at the first grid point at or after its at_s (or
  * the trigger, if that comes later, or when the previous forecast is
  * finished): at_s in the result is the time it actually started.
- * Per tick: O(PREDICT_GRID_PER_TICK * PREDICT_SUBSTEPS) model steps, plus
- * O(W) copying on the tick a forecast starts and on the trigger tick.
+ * Per tick: O(PREDICT_GRID_PER_TICK * PREDICT_SUBSTEPS) model steps; the
+ * start of a forecast copies nothing (the window's measured part is read
+ * from the history ring); only the trigger tick fills in the grid points
+ * since contact (O(W) at most, a few in practice).
  * No heap, no globals: the model is the caller's const data.
  */
 #ifndef PREDICT_H
@@ -75,8 +77,8 @@ typedef struct {
     /* the forecast in progress */
     int busy;
     lpm_state_t s;
-    cs_real fw[PREDICT_WIN_MAX + 1]; /* window ring: measured, then modelled */
-    uint32_t fpos;             /* its oldest slot */
+    cs_real fw[PREDICT_WIN_MAX + 1]; /* modelled grid velocities, by grid index */
+    uint32_t j0, fj;           /* grid index of the start and of the model now */
     cs_real t_end;             /* horizon, model time */
     cs_real asi_meas;          /* ASI measured when the forecast started */
     cs_real best_x, best_t, v_prev, asi_max;

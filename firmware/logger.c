@@ -1,5 +1,6 @@
 /* logger.c - the logger state machine (see logger.h). */
 #include "logger.h"
+#include <float.h>
 #include "cs_math.h"
 
 static uint32_t samples_of(double fs_hz, double s)
@@ -55,6 +56,7 @@ int logger_init(logger_t *lg, const logger_cfg_t *c)
         lg->last_good[a] = 0;
         lg->f[a] = 0;
     }
+    lg->range_g = c->range_g > 0 ? c->range_g : (cs_real)FLT_MAX;   /* 0 = no range check */
     lg->delay_s = (cs_real)cfc_delay_s(&lg->coef, fs);
     lg->t_base = c->t0_s - (double)lg->delay_s;
     lg->inv_fs = 1.0 / fs;
@@ -420,19 +422,22 @@ static int take_sample(logger_t *lg, const hal_sample_t *s)
     if (s->flags & HAL_SAMPLE_OVERLOAD) kinds |= LOGGER_FAULT_OVERLOAD;
     cs_real a[CS_AXES] = {0, 0, 0};
     int loud = 0;
+    const cs_real range = lg->range_g, quiet = lg->cfg.quiet_g;
     for (int i = 0; i < lg->cfg.axes; i++) {
         cs_real x = s->accel_g[i];
+        cs_real ax = x < 0 ? -x : x;
         uint32_t k = kinds;
-        if (!cs_finite(x)) k |= LOGGER_FAULT_NONFINITE;
-        else if (lg->cfg.range_g > 0 && (x > lg->cfg.range_g || x < -lg->cfg.range_g)) k |= LOGGER_FAULT_RANGE;
+        if (!(ax <= range))   /* one compare: beyond range, inf and NaN all fail it */
+            k |= cs_finite(x) ? LOGGER_FAULT_RANGE : LOGGER_FAULT_NONFINITE;
         if (k) {
             x = lg->last_good[i];
             kinds |= k;
         } else {
             lg->last_good[i] = x;
         }
-        a[i] = lg->f[i] = cfc_step(&lg->filt[i], x);
-        if (a[i] >= lg->cfg.quiet_g || a[i] <= -lg->cfg.quiet_g) loud = 1;
+        cs_real y = cfc_step(&lg->filt[i], x);
+        a[i] = lg->f[i] = y;
+        loud |= (y < 0 ? -y : y) >= quiet;
     }
     if (kinds) {
         lg->faults++;

@@ -166,6 +166,7 @@ typedef struct {
     cs_real last_good[CS_AXES];
     cs_real f[CS_AXES];          /* latest filtered sample */
     cs_real delay_s;
+    cs_real range_g;             /* full scale in use (FLT_MAX: none) */
     uint32_t faults, fault_kinds, event_faults;
     uint32_t quiet_n, quiet_need, post_n, post_need, max_event_n;
     uint32_t event_start;        /* sample index of the trigger */

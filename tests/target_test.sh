@@ -99,15 +99,27 @@ done | grep -q bad && flunk "predictions: float vs double beyond $REL" || pass
 # error is ~0.2 % (tests/test_predict.c); the logger's measured state adds
 # its kinematics error (its measured crush of this pulse is itself ~1.5 %
 # high: onset on the filtered signal). 1.5 % crush, 1 ms, 2 % ASI.
-read _ tc _ tt _ ta <"$W/truth"
-i=0
-while read at c t s; do
-    i=$((i + 1))
-    rel_ok "$c" "$tc" 0.015 && rel_ok "$s" "$ta" 0.02 &&
-        awk -v a="$t" -v b="$tt" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 0.001) }' && pass ||
-        flunk "prediction at $at s: crush $c / $tc, time $t / $tt, ASI $s / $ta (truth)"
-    echo "  model truth crush $tc m at $tt s, ASI $ta; predicted at $at s: $c m at $t s, ASI $s"
-done <"$W/pt"
+# truth_check NAME TRUTH: the three predictions of case NAME against the truth
+truth_check() {
+    read _ tc _ tt _ ta <"$2"
+    preds "$W/$1.t" >"$W/$1.p"
+    [ "$(wc -l <"$W/$1.p")" -eq 3 ] && pass || flunk "$1: $(wc -l <"$W/$1.p") predictions, want 3"
+    while read at c t s; do
+        rel_ok "$c" "$tc" 0.015 && rel_ok "$s" "$ta" 0.02 &&
+            awk -v a="$t" -v b="$tt" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 0.001) }' && pass ||
+            flunk "$1: prediction at $at s: crush $c / $tc, time $t / $tt, ASI $s / $ta (truth)"
+        echo "  $1: truth crush $tc m at $tt s, ASI $ta; predicted at $at s: $c m at $t s, ASI $s"
+    done <"$W/$1.p"
+}
+truth_check model "$W/truth"
+# a second known model: Table F.1's car at 64 km/h (above its calibration speed)
+$T/pulse model tests/target/f1.model 64 "$W/f1_64.csv" >"$W/truth64" && pass || flunk "pulse generator (F.1, 64 km/h)"
+case_run f1_64 "$W/f1_64.csv" --v0 64 --model tests/target/f1.model
+truth_check f1_64 "$W/truth64"
+# a model but no impact speed: no prediction (crush unknown), same on both
+case_run nov0 "$W/half.csv" --model tests/target/synth.model
+grep -q '"predictions":\[\]' "$W/nov0.t" && grep -q '"note":' "$W/nov0.t" && pass ||
+    flunk "model without v0: predictions made or no note: $(cat "$W/nov0.t")"
 # NHTSA 10146 with the thesis's Table F.1 model (another car, 56 km/h): the
 # error must shrink as the crash unfolds (the 30 ms prediction starts from
 # more measured crush), and is reported

@@ -38,8 +38,10 @@ static int header(rec_text_t *t, int *ncol, char *err, size_t errlen)
     }
     if (rc < 0) return -1;
     if (rc == 0) return rec_fail(err, errlen, t->path, t->line, "empty file: missing header `time_s,accel_g`");
+    char *line = t->buf;
+    if (!strncmp(line, "\xEF\xBB\xBF", 3)) line += 3;   /* UTF-8 byte order mark (spreadsheet exports) */
     char *f[6];
-    int n = split(rec_trim(t->buf), f, 5);
+    int n = split(rec_trim(line), f, 5);
     if (n != 2 && n != 4 && n != 5)
         return rec_fail(err, errlen, t->path, t->line,
                         "missing header: want `time_s,accel_g[,ay_g,az_g[,yaw_dps]]`");
@@ -48,7 +50,7 @@ static int header(rec_text_t *t, int *ncol, char *err, size_t errlen)
         return rec_fail(err, errlen, t->path, t->line,
                         "missing header: the first line is data; want `time_s,accel_g[,ay_g,az_g[,yaw_dps]]`");
     for (int i = 0; i < n; i++)
-        if (strcmp(rec_trim(f[i]), columns[i]) != 0)
+        if (!rec_same(rec_trim(f[i]), columns[i]))
             return rec_fail(err, errlen, t->path, t->line, "header column %d is `%s`, want `%s`",
                             i + 1, rec_trim(f[i]), columns[i]);
     *ncol = n;

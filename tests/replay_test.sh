@@ -52,6 +52,17 @@ cmp -s "$tmp/c2.json" "$tmp/out.json" || {
     cmp -s "$tmp/a" "$tmp/b"
 } && pass || flunk "CSV copy with --v0/--mass differs from the EV5 replay"
 
+# the same samples as an ISO-MME test folder: the same report
+m="$tmp/T10146"; mkdir -p "$m/Channel"
+printf 'Data format edition number  :1.6\nMass test object 1          :1719\nVelocity test object 1      :57.09 km/h\n' >"$m/T10146.mme"
+printf 'Number of channels          :1\nName of channel 001         :10VEHC0000LEACXP / crossmember\n' >"$m/Channel/T10146.chn"
+{ printf 'Name of the channel         :crossmember\nUnit                        :g\n'
+  printf 'Sampling interval           :0.0001\nTime of first sample        :-0.05\nNumber of samples           :3500\n'
+  awk -F'\t' '{print $2}' tests/data/nhtsa-10146/v10146.093; } >"$m/Channel/T10146.001"
+$CS replay "$m" --json >"$tmp/m.json" 2>"$tmp/m.err" && pass || flunk "ISO-MME replay: $(cat "$tmp/m.err")"
+sed 's/"source":"[^"]*"//' "$tmp/m.json" >"$tmp/a"; sed 's/"source":"[^"]*"//' "$tmp/out.json" >"$tmp/b"
+cmp -s "$tmp/a" "$tmp/b" && pass || flunk "ISO-MME replay differs from the EV5 replay"
+
 # realtime pacing gives the same report
 head -n 501 "$tmp/t.csv" >"$tmp/short.csv"
 $CS replay "$tmp/short.csv" --json >"$tmp/s1" 2>/dev/null

@@ -7,7 +7,8 @@
  *     CFC 60), are refitted to the noise floor (the RMS of the noise alone
  *     after the same filter), and the physical outputs - maximum crush, its
  *     time, rebound - of the fitted model match the truth's;
- *   - the thesis GA and plain DE run through the same library;
+ *   - the objectives: the value a fit reports is the sum of squared (L2) or
+ *     absolute (F.7, the GA's) residuals recomputed here from the curves;
  *   - determinism per seed. */
 #include <math.h>
 #include <stdlib.h>
@@ -175,6 +176,24 @@ static void recovery_case(const char *name, const truth_t *t)
     o.seed = 2;
     fit_run(&o, &other, err, sizeof err);
     CHECK_REL(other.metrics[0].rmse_accel_g, rmse, 0.01, "another seed reaches the same RMSE within 1%");
+    /* The objective as reported = the residuals recomputed from the curves. */
+    double *a = malloc(sizeof(double) * p.n), l2 = 0;
+    fit_curves(&res.model, &p, -1, 1, 1, a, NULL, NULL);
+    for (size_t i = 0; i < p.n; i++) l2 += (a[i] - p.a_g[i]) * (a[i] - p.a_g[i]);
+    CHECK_REL(res.cost, l2, 1e-12, "L2 objective = sum of squared residuals in g");
+    o.method = FIT_GA;
+    o.objective = FIT_AUTO;
+    o.max_evals = 3000;
+    fit_result_t ga;
+    CHECK(fit_run(&o, &ga, err, sizeof err) == 0, "%s: GA runs: %s", name, err);
+    double l1 = 0;
+    fit_curves(&ga.model, &p, -1, 1, 1, a, NULL, NULL);
+    for (size_t i = 0; i < p.n; i++) l1 += fabs(a[i] - p.a_g[i]);
+    CHECK_REL(ga.cost, l1, 1e-12, "GA objective = F.7, sum of absolute residuals in g");
+    CHECK(ga.evals <= 3000, "GA keeps its budget (%ld)", ga.evals);
+    CHECK(ga.metrics[0].rmse_accel_g >= 0.99 * rmse, "the default is not beaten by the GA (%.4f vs %.4f g)",
+          ga.metrics[0].rmse_accel_g, rmse);
+    free(a);
     sim_free(&sf);
     sim_free(&st);
     pulse_free(&p);

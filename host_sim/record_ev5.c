@@ -35,6 +35,7 @@ typedef struct {
 
 typedef struct {
     double clsspd;
+    long lines;                      /* header lines read (the END line) */
     double mass[EV5_MAX_VEH + 1];   /* test weight by VEHNO (1..EV5_MAX_VEH) */
     char title[128];
     int nrow;
@@ -141,6 +142,7 @@ static int read_head(ev5_head_t *h, const char *path, char *err, size_t errlen)
     if (!have_test) { rec_fail(err, errlen, path, t->line, "no `----- TEST -----` row: not an EV5 header"); goto out; }
     if (!ended) { rec_fail(err, errlen, path, t->line, "no `----- END -----` line: truncated header"); goto out; }
     if (h->nrow == 0) { rec_fail(err, errlen, path, t->line, "no INSTRUMENTATION rows"); goto out; }
+    h->lines = t->line;
     rc = 0;
 out:
     rec_close(t);
@@ -269,8 +271,8 @@ int record_read_ev5(record_t *r, const char *path, char *err, size_t errlen)
         }
     }
     if (!row[0]) {
-        if (curno >= 0) rec_fail(err, errlen, hpath, 0, "no INSTRUMENTATION row for curve %d", curno);
-        else rec_fail(err, errlen, hpath, 0, "no accelerometer (SENTYP AC, AXIS XG) with a curve file %s.NNN", stem);
+        if (curno >= 0) rec_fail(err, errlen, hpath, h->lines, "no INSTRUMENTATION row for curve %d", curno);
+        else rec_fail(err, errlen, hpath, h->lines, "no accelerometer (SENTYP AC, AXIS XG) with a curve file %s.NNN", stem);
         goto out;
     }
     if (!rec_same(row[0]->sentyp, "AC")) {

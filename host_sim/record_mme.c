@@ -86,6 +86,7 @@ static int find_mme(const char *dir, char *out, size_t n, char *err, size_t errl
 typedef struct {
     char code[MME_MAX_CH][20];
     int n;
+    long lines;        /* lines of the .chn */
 } mme_list_t;
 
 static int read_chn(const char *path, mme_list_t *L, char *err, size_t errlen)
@@ -119,6 +120,7 @@ static int read_chn(const char *path, mme_list_t *L, char *err, size_t errlen)
     if (got < 0) goto out;
     if (declared < 0) { rec_fail(err, errlen, path, t->line, "no `Number of channels`"); goto out; }
     if (L->n > declared) { rec_fail(err, errlen, path, t->line, "lists channel %d of %d", L->n, declared); goto out; }
+    L->lines = t->line;
     rc = 0;
 out:
     rec_close(t);
@@ -258,7 +260,7 @@ int record_read_mme(record_t *r, const char *path, char *err, size_t errlen)
     if (read_chn(chn, L, err, errlen) != 0) goto out;
     idx[0] = find_code(L, "10VEHC??????ACX");
     if (idx[0] < 0) idx[0] = find_code(L, "10??????????ACX");
-    if (idx[0] < 0) { rec_fail(err, errlen, chn, 0, "no vehicle X acceleration channel (code 10....ACX.)"); goto out; }
+    if (idx[0] < 0) { rec_fail(err, errlen, chn, L->lines, "no vehicle X acceleration channel (code 10....ACX.)"); goto out; }
     char want[17];
     for (int a = 1; a < 3; a++) {
         snprintf(want, sizeof want, "%.16s", L->code[idx[0]]);

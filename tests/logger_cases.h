@@ -91,7 +91,7 @@ typedef struct {
     uint32_t report_ticks;
 } trace_t;
 
-static int run_trace(record_t *r, trace_t *tr, const uint32_t *flags)
+static int run_trace_cfg(record_t *r, trace_t *tr, const uint32_t *flags, void (*tweak)(logger_cfg_t *))
 {
     hal_host_opts_t ho = {r->v0_kmh / 3.6, 0, 0, flags};
     if (hal_host_open(r, &ho) != 0) return -1;
@@ -100,6 +100,7 @@ static int run_trace(record_t *r, trace_t *tr, const uint32_t *flags)
     hal_source(&src);
     logger_cfg_default(&cfg, &src);
     cfg.t0_s = r->t0_s;
+    if (tweak) tweak(&cfg);
     if (logger_init(&lg, &cfg) != 0) return -1;
     memset(tr, 0, sizeof *tr);
     int prev = lg.state;
@@ -116,6 +117,26 @@ static int run_trace(record_t *r, trace_t *tr, const uint32_t *flags)
         if (s == LOGGER_DONE) return 0;
     }
     return -1;
+}
+
+static int run_trace(record_t *r, trace_t *tr, const uint32_t *flags)
+{
+    return run_trace_cfg(r, tr, flags, NULL);
+}
+
+static void short_tail(logger_cfg_t *c) { c->post_s = (cs_real)0.005; }
+
+/* A tail shorter than the ASI window is stretched to it: otherwise a 50 ms
+ * window still holding the pulse could be cut off by the report. */
+static void short_tail_case(void)
+{
+    record_t r = make_record(0.6, -PRE_S, 1);
+    add_half_sine(&r, 0.0, A_G, T_S);
+    trace_t tr;
+    CHECK(run_trace_cfg(&r, &tr, NULL, short_tail) == 0 && tr.n >= 4, "short tail: runs");
+    CHECK(tr.n >= 4 && tr.state[3] == LOGGER_REPORT && tr.at[3] - tr.at[2] == 500,
+          "POST_EVENT lasts the 500-sample ASI window, not 5 ms (%u)", tr.n >= 4 ? tr.at[3] - tr.at[2] : 0);
+    record_free(&r);
 }
 
 static void half_sine_case(void)
@@ -307,6 +328,7 @@ static void bad_config(void)
 static void run_logger_cases(void)
 {
     half_sine_case();
+    short_tail_case();
     faults_case();
     constant_cases();
     rearm_case();

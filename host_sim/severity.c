@@ -24,16 +24,30 @@ void sev_opts_default(sev_opts_t *o)
     o->no_zero = 0;
 }
 
-/* Filtered copies of the channels the figures need. */
+/* Filtered copies of the channels the figures need, in one block (one
+ * allocation: also spares a caller that loops over records the heap's
+ * give-back and page-in of many small blocks). */
 typedef struct {
+    double *block;
     double *a180[3], *yaw180, *ax60, *tmp, *crush;   /* tmp: scratch, then |a| (PHD), then dv */
 } chans_t;
 
-static void chans_free(chans_t *c)
+static int chans_alloc(chans_t *c, size_t n, int axes, int yaw)
 {
-    for (int i = 0; i < 3; i++) free(c->a180[i]);
-    free(c->yaw180); free(c->ax60); free(c->tmp); free(c->crush);
+    memset(c, 0, sizeof *c);
+    size_t k = (size_t)axes + (yaw ? 1u : 0u) + 3u;
+    if (n > (size_t)-1 / sizeof(double) / k) return -1;
+    double *p = c->block = malloc(k * n * sizeof(double));
+    if (!p) return -1;
+    for (int i = 0; i < axes; i++, p += n) c->a180[i] = p;
+    if (yaw) { c->yaw180 = p; p += n; }
+    c->ax60 = p; p += n;
+    c->tmp = p; p += n;
+    c->crush = p;
+    return 0;
 }
+
+static void chans_free(chans_t *c) { free(c->block); }
 
 /* EN 1317-1:1998: 50 ms moving means through the logger's own window. */
 static void asi_1998(sev_result_t *s, chans_t *c, const record_t *r, int axes)
@@ -233,14 +247,7 @@ int sev_compute(sev_result_t *s, const record_t *r, const sev_opts_t *o, char *e
     int axes = r->axes >= 3 && r->ch[REC_AY] && r->ch[REC_AZ] ? 3 : 1;
 
     chans_t c;
-    memset(&c, 0, sizeof c);
-    int bad = 0;
-    for (int k = 0; k < axes; k++) bad |= !(c.a180[k] = malloc(r->n * sizeof(double)));
-    bad |= !(c.ax60 = malloc(r->n * sizeof(double)));
-    bad |= !(c.tmp = malloc(r->n * sizeof(double)));
-    bad |= !(c.crush = malloc(r->n * sizeof(double)));
-    if (r->ch[REC_YAW]) bad |= !(c.yaw180 = malloc(r->n * sizeof(double)));
-    if (bad) goto oom;
+    if (chans_alloc(&c, r->n, axes, r->ch[REC_YAW] != NULL) != 0) goto oom;
 
     /* zero level, then the filters */
     int chans[4] = {REC_AX, REC_AY, REC_AZ, REC_YAW};

@@ -3,20 +3,13 @@
  * alone, and the whole `crashsim severity` computation (filters, ASI, THIV/
  * PHD, OIV/ORA, kinematics) with either ASI method. Repeated in-process;
  * clock() CPU time divided by the repetitions.
- *
- * Each run allocates and frees ~250 KB of work arrays; glibc hands the top
- * of the heap back to the kernel after every free above 128 KB, so a loop of
- * runs pays fresh page faults each time - a cost a one-shot `crashsim
- * severity` pays once. "warm" keeps the heap (M_TRIM_THRESHOLD raised):
- * the computation itself; "cold" is glibc's default. */
+ * The first run pays the page faults of its work arrays (as a one-shot
+ * `crashsim severity` does); the figure is the mean over all runs. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
 #include "j211.h"
 #include "record.h"
 #include "severity.h"
@@ -70,33 +63,27 @@ int main(int argc, char **argv)
     sev_opts_default(&o);
     sev_result_t res;
     char err[256];
-    double sev[2][2];
-    for (int warm = 0; warm < (only ? 1 : 2); warm++) {
-#ifdef __GLIBC__
-        mallopt(M_TRIM_THRESHOLD, warm ? 64 << 20 : 128 << 10);
-#endif
-        for (int m = 0; m < 2; m++) {
-            o.asi_method = m ? 2010 : 1998;
-            if (only && only != o.asi_method) continue;
-            c0 = clock();
-            for (int k = 0; k < reps; k++) {
-                if (sev_compute(&res, &r, &o, err, sizeof err) != 0) {
-                    fprintf(stderr, "severity_bench: %s\n", err);
-                    return 1;
-                }
-                sink += res.asi.v;
+    double sev[2];
+    for (int m = 0; m < 2; m++) {
+        o.asi_method = m ? 2010 : 1998;
+        if (only && only != o.asi_method) continue;
+        c0 = clock();
+        for (int k = 0; k < reps; k++) {
+            if (sev_compute(&res, &r, &o, err, sizeof err) != 0) {
+                fprintf(stderr, "severity_bench: %s\n", err);
+                return 1;
             }
-            c1 = clock();
-            sev[warm][m] = per_run_us(c0, c1, reps);
+            sink += res.asi.v;
         }
+        c1 = clock();
+        sev[m] = per_run_us(c0, c1, reps);
     }
     if (only) return 0;
     printf("  record: 3000 samples (0.3 s at 10 kHz), 3 axes, %d repetitions\n", reps);
     printf("  phaseless J211 filtering (3 x CFC 180 + CFC 60 x): %8.1f us per record\n", filt);
-    printf("  severity, ASI 1998 (the filtering and every figure):   %8.1f us per record warm, %8.1f cold\n",
-           sev[1][0], sev[0][0]);
-    printf("  severity, ASI 2010 (adds 3 x 13 Hz Butterworth pairs):  %8.1f us per record warm, %8.1f cold\n",
-           sev[1][1], sev[0][1]);
+    printf("  severity, ASI 1998 (the filtering and every figure):   %8.1f us per record (%.0f ns per sample)\n",
+           sev[0], 1e3 * sev[0] / 3000);
+    printf("  severity, ASI 2010 (adds 3 x 13 Hz Butterworth pairs):  %8.1f us per record\n", sev[1]);
     (void)sink;
     for (int c = 0; c < 3; c++) free(r.ch[c]);
     free(y);

@@ -37,8 +37,15 @@ TGT_STACK_IRQS  := Fault_Handler Timer1_Handler
 .PHONY: firmware size
 test: firmware
 firmware: $(TGT_ELF)
+	@sh tests/target/size.sh $(TGT_ELF) brief
 
-$(TGT)/%.o: %.c
+# Objects are rebuilt when the flags change (the stamp holds the last ones).
+TGT_STAMP := $(TGT)/cflags.txt
+.PHONY: tgt-flags
+$(TGT_STAMP): tgt-flags
+	@mkdir -p $(@D); echo '$(TGT_CFLAGS)' | cmp -s - $@ || echo '$(TGT_CFLAGS)' >$@
+
+$(TGT)/%.o: %.c $(TGT_STAMP)
 	@mkdir -p $(@D)
 	$(ARM_CC) $(TGT_CFLAGS) -c $< -o $@
 
@@ -50,7 +57,6 @@ endef
 
 $(TGT_ELF): $(TGT_OBJ) $(TGT_LD)
 	$(call tgt_link,$(TGT_OBJ))
-	@sh tests/target/size.sh $@ brief
 
 # The no-heap proof: the same objects plus one that calls malloc must not link
 # (tests/target_test.sh expects this rule to fail).

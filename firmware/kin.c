@@ -18,6 +18,8 @@ void kin_config_default(kin_config_t *c, double fs_hz, cs_real v0_ms)
     c->sep_n = samples(fs_hz, 0.005);
     c->max_pre_n = samples(fs_hz, 0.1);
     c->v0_ms = v0_ms;
+    c->learn_g = (cs_real)1.0;
+    c->base_s = (cs_real)1.0;
 }
 
 static inline void track_restart(kin_track_t *t, uint32_t n)
@@ -54,6 +56,8 @@ int kin_init(kin_t *k, const kin_config_t *c, double fs_hz)
         return -1;
     if (!(c->v0_ms >= 0) || !cs_finite(c->v0_ms))
         return -1;
+    if (!(c->learn_g >= 0) || !(c->base_s > 0) || !(c->base_s * fs_hz < 4e9))
+        return -1;
     double dt = 1.0 / fs_hz;
     k->cfg = *c;
     k->dt = (cs_real)dt;
@@ -61,21 +65,29 @@ int kin_init(kin_t *k, const kin_config_t *c, double fs_hz)
     k->kx = (cs_real)(CS_G * dt * dt / 4.0);     /* sum of (sv[i-1] + sv[i]) -> m */
     k->n = 0;
     k->a_prev = 0;
+    k->base = k->base_a = k->base_b = 0;
+    k->alpha = 1;
+    k->learn_m = 0;
+    k->learn_n = samples(fs_hz, (double)c->base_s);
+    k->snap_n = k->snap_left = samples(fs_hz, KIN_BASE_LAG_S);
     k->faults = 0;
     kin_rearm(k);   /* sample -1 (before the first) is the first quiet one */
     return 0;
 }
 
-/* Before the trigger: both pulse directions, O(1). A quiet sample only
- * notes its index; the sums restart at the first non-quiet sample after it.
- * Returns 1 on trigger. */
-static int armed(kin_t *k, uint32_t n, cs_real ap, cs_real a)
+/* Before the trigger: both pulse directions, O(1). The quiet test is on the
+ * offset-removed e; the sums and the peak are of the raw a, and the trigger
+ * takes the zero level out of them exactly (for a constant b over j
+ * samples: sv -= 2 j b, sx -= 2 j^2 b). A quiet sample only notes its index;
+ * the sums restart at the first non-quiet sample after it. Returns 1 on
+ * trigger. */
+static int armed(kin_t *k, uint32_t n, cs_real ap, cs_real a, cs_real e)
 {
     const kin_config_t *c = &k->cfg;
     for (int j = 0; j < 2; j++) {
         kin_track_t *t = &k->tr[j];
-        cs_real pa = j ? a : -a;
-        if (pa <= c->onset_g) {
+        cs_real pe = j ? e : -e, pa = j ? a : -a;
+        if (pe <= c->onset_g) {
             t->quiet = n;
             continue;
         }
@@ -100,22 +112,25 @@ static int armed(kin_t *k, uint32_t n, cs_real ap, cs_real a)
                 t->peak_i = n;
             }
         }
-        if (!(pa > c->trigger_g)) {
+        if (!(pe > c->trigger_g)) {
             t->above = 0;
         } else if (++t->above >= c->trigger_n) {
             kin_result_t *r = &k->r;
+            cs_real b = k->base_b, jr = (cs_real)run;
+            k->base = b;   /* frozen for the event */
             r->triggered = 1;
             r->pol = j ? 1 : -1;
+            k->p = (cs_real)r->pol;
             r->onset_index = t->quiet;
             r->trigger_index = n;
-            r->trigger_s = (cs_real)(n - t->quiet) * k->dt;
-            r->peak_g = j ? t->peak : -t->peak;
-            k->p = (cs_real)r->pol;
-            k->ppeak = t->peak;
+            r->trigger_s = jr * k->dt;
+            k->ppeak = t->peak - k->p * b;
+            r->peak_g = k->p * k->ppeak;
             r->t_peak_s = (cs_real)(t->peak_i - t->quiet) * k->dt;
             r->crush_known = c->v0_ms > 0;
-            k->sv = t->sv;
-            k->sx = t->sx;
+            r->base_g = b;
+            k->sv = t->sv - (jr + jr) * b;
+            k->sx = t->sx - (jr + jr) * jr * b;
             k->state = KIN_EVENT;
             return 1;
         }
@@ -199,22 +214,35 @@ int kin_step(kin_t *k, cs_real a)
         a = k->a_prev;
         k->faults++;
     }
-    uint32_t n = k->n++;
     cs_real ap = k->a_prev;
     k->a_prev = a;
+    uint32_t n = k->n++;
+    cs_real b = k->base;
     if (k->state == KIN_ARMED) {
-        if (cs_fabs(a) <= k->cfg.onset_g) {   /* quiet both ways: the usual tick */
+        cs_real e = a - b;
+        if (cs_fabs(e) <= k->cfg.learn_g) {
+            /* running mean for the first learn_n samples, then exponential */
+            if (k->learn_m < k->learn_n)
+                k->alpha = (cs_real)1 / (cs_real)++k->learn_m;
+            k->base = b + e * k->alpha;
+        }
+        if (--k->snap_left == 0) {
+            k->base_b = k->base_a;
+            k->base_a = k->base;
+            k->snap_left = k->snap_n;
+        }
+        if (cs_fabs(e) <= k->cfg.onset_g) {   /* quiet both ways: the usual tick */
             k->tr[0].quiet = k->tr[1].quiet = n;
             return KIN_ARMED;
         }
-        if (!armed(k, n, ap, a))
+        if (!armed(k, n, ap, a, e))
             return KIN_ARMED;
     } else {
-        cs_real sv = k->sv + (ap + a);
+        cs_real sv = k->sv + ((ap + a) - (b + b));
         k->sx += k->sv + sv;
         k->sv = sv;
     }
-    update(k, n, a);
+    update(k, n, a - k->base);
     return KIN_EVENT;
 }
 

@@ -4,12 +4,23 @@
  * signs (a frontal impact decelerates: a < 0), normally the CFC-180 filtered
  * x axis (J211 recommends CFC 180 for integration).
  *
+ * Zero offset. While armed the module learns the channel's zero level
+ * (sensor offset, gravity on a tilted mount, noise mean): the running mean
+ * of the samples within learn_g of it, for the first base_s, then an
+ * exponential mean with time constant base_s. The level removed at the
+ * trigger is the one of 10 to 20 ms earlier (two snapshots, KIN_BASE_LAG_S
+ * apart), so the rising edge of the pulse itself never enters it; it stays
+ * frozen through the event, and everything below (quiet test, integrals,
+ * peak) is of e = a - base, as J211 analysis removes the pre-test zero.
+ * Without it an offset above onset_g would leave no quiet sample and put
+ * t = 0 up to max_pre_n samples early. learn_g = 0 turns it off.
+ *
  * Onset (t = 0 at first contact, found back without a buffer). For each
  * pulse direction p (-1: the usual frontal pulse, +1: the axis reversed) a
- * sample is "quiet" while p*a <= onset_g: the vehicle is still in free travel.
+ * sample is "quiet" while p*e <= onset_g: the vehicle is still in free travel.
  * The module keeps, for both directions, the index of the last quiet sample
  * and the velocity and displacement integrals since it; the integrals restart
- * at every quiet sample. The trigger fires when p*a > trigger_g for
+ * at every quiet sample. The trigger fires when p*e > trigger_g for
  * trigger_n consecutive samples; the onset is then that direction's last
  * quiet sample (the vehicle was at rest relative to its travel there; contact
  * lies between it and the next sample), and the integrals already hold
@@ -30,7 +41,9 @@
  * it. A lone noise spike above onset_g costs nothing: the next quiet sample
  * restarts the integrals. trigger_g 3 g is out of reach of driving and
  * braking (< 1.5 g) yet reached within milliseconds of contact; trigger_n
- * (0.5 ms) rejects single-sample spikes; sep_n is 5 ms, max_pre_n 100 ms.
+ * (0.5 ms) rejects single-sample spikes; sep_n is 5 ms, max_pre_n 100 ms;
+ * learn_g 1 g takes any mounting tilt and offset yet no pulse, base_s 1 s
+ * follows thermal drift but not the few milliseconds before a trigger.
  * The trigger level only decides *whether* an impact happened; *when* it
  * began comes from onset_g.
  *
@@ -40,7 +53,7 @@
  * found in the same stream, times after onset are late by less than that.
  *
  * Integration (trapezoid, from the onset sample, in the float of the target):
- *   dv[n] = dv[n-1] + g*dt*(a[n-1] + a[n])/2         m/s, J211 sign
+ *   dv[n] = dv[n-1] + g*dt*(e[n-1] + e[n])/2         m/s, J211 sign
  *   dx[n] = dx[n-1] + dt*(dv[n-1] + dv[n])/2         m,   displacement change
  *   crush = v0*t - p*dx     closing = v0 - p*dv      (v0 > 0, impact speed)
  * Maximum dynamic crush: the largest crush, and its time where the closing
@@ -57,21 +70,25 @@
 #include <stdint.h>
 #include "cs_real.h"
 
+#define KIN_BASE_LAG_S 0.010   /* age of the zero level taken at the trigger: 10-20 ms */
+
 typedef struct {
-    cs_real onset_g;     /* quiet while p*a <= onset_g */
-    cs_real trigger_g;   /* trigger when p*a > trigger_g ... */
+    cs_real onset_g;     /* quiet while p*e <= onset_g */
+    cs_real trigger_g;   /* trigger when p*e > trigger_g ... */
     uint32_t trigger_n;  /* ... for this many consecutive samples (>= 1) */
     uint32_t sep_n;      /* quiet samples after max crush = separation (>= 1) */
     uint32_t max_pre_n;  /* longest pre-trigger non-quiet run integrated */
     cs_real v0_ms;       /* impact speed, m/s (> 0); 0 = unknown */
+    cs_real learn_g;     /* zero level learnt from |a - base| <= learn_g; 0 = off */
+    cs_real base_s;      /* its averaging time, s */
 } kin_config_t;
 
 /* Per pulse direction, before the trigger. */
 typedef struct {
     uint32_t quiet;      /* index of the last quiet sample */
     uint32_t above;      /* consecutive samples beyond the trigger level */
-    cs_real sv, sx;      /* unscaled integral sums since quiet */
-    cs_real peak;        /* largest p*a since quiet (0 at quiet), and its sample */
+    cs_real sv, sx;      /* unscaled sums of the raw a since quiet */
+    cs_real peak;        /* largest raw p*a since quiet, and its sample */
     uint32_t peak_i;
 } kin_track_t;
 
@@ -87,7 +104,8 @@ typedef struct {
     cs_real dv_ms;          /* velocity change since onset, J211 sign */
     cs_real delta_v_kmh;    /* |dv| at separation (or now), km/h */
     cs_real dx_m;           /* displacement change since onset, J211 sign */
-    cs_real peak_g;         /* largest p*a seen, signed (frontal: most negative) */
+    cs_real peak_g;         /* largest p*e seen, signed (frontal: most negative) */
+    cs_real base_g;         /* the zero level removed (frozen at the trigger) */
     cs_real t_peak_s;
     int crush_known;        /* 0 when v0 is unknown: crush, rebound invalid */
     cs_real crush_m;        /* crush now */
@@ -103,7 +121,11 @@ typedef struct {
     kin_config_t cfg;
     cs_real kv, kx, dt;     /* sum -> m/s, sum -> m, sample step */
     uint32_t n;             /* samples seen (index of the next sample) */
-    cs_real a_prev;
+    cs_real a_prev;         /* previous input (repeated for a non-finite one) */
+    cs_real base, alpha;    /* zero level (frozen in event), its update weight */
+    uint32_t learn_m, learn_n;  /* samples learnt (until learn_n), base_s * fs */
+    cs_real base_a, base_b; /* snapshots of base, one and two lags old */
+    uint32_t snap_left, snap_n; /* samples to the next snapshot, lag in samples */
     int state;              /* KIN_ARMED / KIN_EVENT */
     kin_track_t tr[2];      /* [0]: p = -1, [1]: p = +1 */
     cs_real sv, sx;         /* in event: unscaled sums since onset */

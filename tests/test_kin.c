@@ -130,14 +130,15 @@ static void no_false_triggers(void)
     CHECK(k.n - 1 - k.tr[0].quiet <= c.max_pre_n, "pre-trigger run bounded by max_pre_n");
     CHECK(fabs(k.tr[0].sv * k.kv) < 1.0 * G * c.max_pre_n * DT * 1.5, "pre-trigger dv bounded");
     kin_rearm(&k);
-    uint32_t base = k.n;
-    for (long i = 0; i < 3000; i++)
-        kin_step(&k, (cs_real)(-halfsine((i - 1000) * DT, 30, 0.02)));
+    /* the braking ends: 10 s (10 base_s) for the learnt zero level to follow */
+    uint32_t base = k.n + 100000;
+    for (long i = 0; i < 102000; i++)
+        kin_step(&k, (cs_real)(-halfsine((i - 101000) * DT, 30, 0.02)));
     const kin_result_t *r = kin_result(&k);
-    CHECK(r->triggered && r->pol == 1 && r->onset_index == base + 1000,
+    CHECK(r->triggered && r->pol == 1 && r->onset_index == base + 1000 && fabs(r->base_g) < 1e-4,
           "positive pulse after re-arming: p = +1, onset at its contact");
     CHECK_NEAR(r->dv_ms, 2 * 30 * G * 0.02 / M_PI, 1e-4, "positive delta-V");
-    CHECK_NEAR(r->peak_g, 30, 1e-9, "positive peak");
+    CHECK_NEAR(r->peak_g, 30, 1e-4, "positive peak");
     kin_step(&k, NAN);
     CHECK(k.faults == 1 && r->dv_ms == r->dv_ms, "NaN counted, results stay finite");
 }
@@ -182,6 +183,36 @@ static void spring_mass(void)
                "crush then misses v0 x lateness");
 }
 
+/* A zero offset above onset_g (-0.35 g: a 20 degree mounting tilt): learnt
+ * before the pulse and removed; without learning no sample is quiet and the
+ * onset falls on a max_pre_n restart instead. */
+static void offset(void)
+{
+    const double A = 40, T = 0.030, off = -0.35;   /* in the pulse direction */
+    const long k0 = 20000;
+    kin_config_t c;
+    kin_t k;
+    for (int learn = 1; learn >= 0; learn--) {
+        kin_config_default(&c, FS, 15);
+        if (!learn)
+            c.learn_g = 0;
+        kin_init(&k, &c, FS);
+        for (long i = 0; i < k0 + 600; i++)
+            kin_step(&k, (cs_real)(off + halfsine((i - k0) * DT, A, T) + noise(0.05)));
+        const kin_result_t *r = kin_result(&k);
+        long d = (long)r->onset_index - k0;
+        double dv = -2 * A * G * T / M_PI;
+        if (learn) {
+            CHECK_NEAR(r->base_g, off, 0.005, "zero level learnt");
+            CHECK(d >= -1 && d <= 2, "offset 0.35 g: onset within 2 samples (%ld)", d);
+            CHECK_NEAR(r->dv_ms, dv, 0.01, "offset removed from delta-V");
+            CHECK_NEAR(r->peak_g, -A, 0.06, "offset removed from the peak");
+        } else {
+            CHECK(d < -100, "without learning the onset is far early (%ld)", d);
+        }
+    }
+}
+
 static void config_checks(void)
 {
     kin_config_t c;
@@ -204,6 +235,7 @@ int main(void)
     onset_cases();
     no_false_triggers();
     spring_mass();
+    offset();
     config_checks();
     return check_done("test_kin");
 }

@@ -1,7 +1,8 @@
 /* test_kin_f32.c - kinematics in the target's float after one hour armed at
  * 10 kHz (36 M samples of noise on an offset): the pre-trigger integrals
- * restart at quiet samples, so a pulse after the hour still gives the
- * closed-form delta-V (-2 A g T / pi) and its onset, as in a fresh state. */
+ * restart at quiet samples and the learnt zero level is an average, not a
+ * sum, so a pulse after the hour still gives the closed-form delta-V
+ * (-2 A g T / pi) and its onset, as in a fresh state. */
 #include <stdint.h>
 #include "check.h"
 #include "kin.h"
@@ -21,7 +22,7 @@ static void pulse(kin_t *k, long k0, long len, double A, double T)
     for (long i = 0; i < len; i++) {
         double t = (double)(i - k0) / FS;
         double a = (t >= 0 && t <= T) ? -A * sin(M_PI * t / T) : 0;
-        kin_step(k, (cs_real)a + noise(0.02f));
+        kin_step(k, (cs_real)a + 0.05f + noise(0.02f));   /* the offset persists */
     }
 }
 

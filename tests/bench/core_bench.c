@@ -6,8 +6,8 @@
  *     MODE mix:   a crash every second, re-armed 0.5 s after each trigger
  *     MODE armed: noise only, never triggers (the logger's usual state)
  *     MODE event: one crash, then N samples in the event
- *     MODE ramp:  like event, but 80 ms at -0.5 g (above the onset level,
- *                 below the trigger) before a -10 g step: a long pre-trigger
+ *     MODE ramp:  like event, but 80 ms at -1.5 g (above the onset level and
+ *                 the zero-level band, below the trigger) before a -10 g step
  *   core_bench --trigger MODE [RATE_HZ]  print the first trigger tick and its onset
  *   core_bench --sizes               static RAM of the core state
  * core_step() is the only thing callgrind counts (--toggle-collect). */
@@ -54,7 +54,7 @@ static void sample(long i, double fs, cs_real a[CS_AXES])
 {
     double t = mode == 1 ? -1 : mode >= 2 ? (double)i / fs - 0.05 : fmod((double)i / fs, 1.0) - 0.05;
     if (mode == 3) {
-        a[0] = (cs_real)((t < 0 ? 0 : t < 0.08 ? -0.5 : -10) + noise());
+        a[0] = (cs_real)((t < 0 ? 0 : t < 0.08 ? -1.5 : -10) + noise());
         a[1] = a[2] = (cs_real)noise();
         return;
     }

@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include "cmd.h"
 #include "j211.h"
@@ -51,6 +52,9 @@ static int write_atomic(const char *out, const record_t *r, double *const ch[REC
         free(tmp);
         return -1;
     }
+    mode_t mask = umask(0);   /* mkstemp makes 0600: give OUT the usual 0666 & ~umask */
+    umask(mask);
+    fchmod(fd, 0666 & ~mask);
     FILE *f = fdopen(fd, "w");
     int bad = !f || write_csv(f, r, ch) != 0;
     if (f && fclose(f) != 0) bad = 1;

@@ -42,6 +42,9 @@ expect_status 1 $cs filter --cfc 60 "$tmp/p.csv" -o "$tmp/nodir/x.csv"
 [ -z "$(ls "$tmp" | grep '\.tmp\.')" ] && pass || flunk "temporary file left behind"
 expect_status 0 $cs filter --cfc 60 "$tmp/p.csv" -o "$tmp/f.csv"
 [ "$(wc -l < "$tmp/f.csv")" -eq "$(wc -l < "$tmp/p.csv")" ] && pass || flunk "filter lost samples"
+# the renamed temporary file gets the usual mode, not mkstemp's 0600
+want=$(printf '%o' $((0666 & ~$(umask))))
+[ "$(stat -c %a "$tmp/f.csv")" = "$want" ] && pass || flunk "-o mode $(stat -c %a "$tmp/f.csv"), want $want"
 [ "$(head -n 1 "$tmp/f.csv")" = "time_s,accel_g" ] && pass || flunk "filter header: $(head -n 1 "$tmp/f.csv")"
 # the same time base, row by row
 cut -d, -f1 "$tmp/p.csv" | tail -n +2 | awk '{printf "%.6f\n", $1}' > "$tmp/t1"

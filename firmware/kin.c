@@ -56,7 +56,7 @@ int kin_init(kin_t *k, const kin_config_t *c, double fs_hz)
         return -1;
     if (!(c->v0_ms >= 0) || !cs_finite(c->v0_ms))
         return -1;
-    if (!(c->learn_g >= 0) || !(c->base_s > 0) || !(c->base_s * fs_hz < 4e9))
+    if (!(c->learn_g >= 0) || (c->learn_g > 0 && !(c->base_s > 0 && c->base_s * fs_hz < 4e9)))
         return -1;
     double dt = 1.0 / fs_hz;
     k->cfg = *c;
@@ -68,7 +68,7 @@ int kin_init(kin_t *k, const kin_config_t *c, double fs_hz)
     k->base = k->base_a = k->base_b = 0;
     k->alpha = 1;
     k->learn_m = 0;
-    k->learn_n = samples(fs_hz, (double)c->base_s);
+    k->learn_n = c->learn_g > 0 ? samples(fs_hz, (double)c->base_s) : 1;
     k->snap_n = k->snap_left = samples(fs_hz, KIN_BASE_LAG_S);
     k->faults = 0;
     kin_rearm(k);   /* sample -1 (before the first) is the first quiet one */

@@ -141,8 +141,9 @@ typedef struct {
 /* Defaults above for sampling rate fs_hz and impact speed v0_ms (0 = unknown). */
 void kin_config_default(kin_config_t *c, double fs_hz, cs_real v0_ms);
 
-/* Arm at sample 0. Returns 0, or -1 for a bad config (levels not
- * 0 <= onset_g < trigger_g, counts 0, v0 < 0, fs_hz <= 0). */
+/* Arm at sample 0 (zero level 0, learning). Returns 0, or -1 for a bad
+ * config (levels not 0 <= onset_g < trigger_g, counts 0, v0 < 0,
+ * learn_g < 0, base_s <= 0 with learning on, fs_hz <= 0). */
 int kin_init(kin_t *k, const kin_config_t *c, double fs_hz);
 
 /* One sample. Returns KIN_ARMED or KIN_EVENT (the tick that triggers

@@ -213,6 +213,43 @@ static void offset(void)
     }
 }
 
+/* The thesis's Table 3.3 Kelvin model (k = 321540 N/m, c = 33.5 Ns/m,
+ * m = 873 kg, 35 km/h), as published: C_m = 50.5 cm at 0.081 s. The pulse
+ * is the closed-form damped free response a = -(k x + c v)/m. */
+static void table_3_3(void)
+{
+    const double kk = 321540, cc = 33.5, m = 873, v0 = 35 / 3.6;
+    const double wn = sqrt(kk / m), z = cc / (2 * sqrt(kk * m)), wd = wn * sqrt(1 - z * z);
+    const long k0 = 300;
+    kin_config_t c;
+    kin_config_default(&c, FS, (cs_real)v0);
+    c.onset_g = 0;
+    kin_t k;
+    kin_init(&k, &c, FS);
+    for (long i = 0; i < k0 + 3000; i++) {
+        double t = (i - k0) * DT, a = 0;
+        if (t > 0) {
+            double e = exp(-z * wn * t);
+            double x = v0 / wd * e * sin(wd * t);
+            double v = v0 * e * (cos(wd * t) - z * wn / wd * sin(wd * t));
+            double f = kk * x + cc * v;
+            if (wd * t < M_PI && f > 0)
+                a = -f / m / G;
+        }
+        kin_step(&k, (cs_real)a);
+    }
+    const kin_result_t *r = kin_result(&k);
+    double tm = atan(wd / (z * wn)) / wd;   /* v = 0 */
+    double cm = v0 / wd * exp(-z * wn * tm) * sin(wd * tm);
+    /* the thesis truncates: 50.58 cm is printed 50.5, 0.0818 s is 0.081 */
+    CHECK(r->max_crush_m >= 0.505 && r->max_crush_m < 0.506,
+          "Table 3.3: C_m %.5f m reads 50.5 cm as printed", (double)r->max_crush_m);
+    CHECK(r->t_max_crush_s >= 0.081 && r->t_max_crush_s < 0.082,
+          "Table 3.3: t_m %.5f s reads 0.081 s as printed", (double)r->t_max_crush_s);
+    CHECK_NEAR(r->max_crush_m, cm, 2e-5, "C_m vs the closed-form maximum");
+    CHECK_NEAR(r->t_max_crush_s, tm, 2e-6, "t_m vs the closed form");
+}
+
 static void config_checks(void)
 {
     kin_config_t c;
@@ -236,6 +273,7 @@ int main(void)
     no_false_triggers();
     spring_mass();
     offset();
+    table_3_3();
     config_checks();
     return check_done("test_kin");
 }

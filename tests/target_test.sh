@@ -134,6 +134,13 @@ awk -v mc="$mc" -v mt="$mt" -v ma="$ma" '{ e = ($2 - mc) / mc; if (e < 0) e = -e
 # exit status: the run completed or not
 sh tests/target/run.sh "$W/none.tape" >/dev/null 2>&1; rc=$?
 [ $rc -eq 2 ] && pass || flunk "missing tape: exit $rc, want 2"
+head -c 30000 "$W/nhtsa.tape" >"$W/short.tape"
+sh tests/target/run.sh "$W/short.tape" >"$W/short.t" 2>/dev/null; rc=$?
+[ $rc -eq 5 ] && [ ! -s "$W/short.t" ] && pass || flunk "truncated tape: exit $rc (want 5) and $(wc -c <"$W/short.t") bytes of report (want none)"
+# the text report too is the host's (crashsim replay prints the logger console after it)
+sh tests/target/run.sh "$W/nhtsa.tape" --text >"$W/text.t" 2>/dev/null
+build/crashsim-f32 replay $N | awk 'blank && /^Logger console/ { exit } blank { print ""; blank = 0 } $0 == "" { blank = 1; next } { print }' >"$W/text.f"
+cmp -s "$W/text.t" "$W/text.f" && pass || { flunk "text report differs from crashsim-f32's"; diff "$W/text.t" "$W/text.f" | head -5; }
 sh tests/target/run.sh "$W/nhtsa.tape" --fault >/dev/null 2>"$W/fault.err"; rc=$?
 [ $rc -eq 131 ] && grep -q "fault exception 0x00000003" "$W/fault.err" && pass ||
     flunk "undefined instruction: exit $rc, want 131 (HardFault through semihosting): $(cat "$W/fault.err")"

@@ -30,7 +30,8 @@ static int same(const char *f, double v)
 
 int main(void)
 {
-    static const char *ffmt[] = { "%.9g", "%.0f", "%.1f", "%.2f", "%.3f", "%4.0f" };
+    static const char *ffmt[] = { "%.9g", "%.0f", "%.1f", "%.2f", "%.3f", "%4.0f", "%+.4f", "%+.9g", "%08.2f", "% .1f" };
+    enum { NF = sizeof ffmt / sizeof *ffmt };
     int bad = 0, n = 0;
     for (int i = 0; i < 100000; i++) {
         uint32_t u = (uint32_t)next();
@@ -40,7 +41,7 @@ int main(void)
         n++;
         bad += !same("%.9g", (double)f);
         if (f > -1e7f && f < 1e7f)
-            for (int j = 1; j < 6; j++) bad += !same(ffmt[j], (double)f);
+            for (int j = 1; j < NF; j++) bad += !same(ffmt[j], (double)f);
     }
     CHECK(bad == 0, "random floats: %d mismatches in %d", bad, n);
     bad = 0;
@@ -62,11 +63,11 @@ int main(void)
     static const double special[] = { 0.0, -0.0, 1.0, 9.9999999949, 9.999999995, 1e-5, 1e-4, 0.0001234567891,
                                       123456789.0, 1234567890.0, 1e300, 5e-324, 1.0 / 0.0, -1.0 / 0.0, 57.09, 0.05 };
     for (unsigned i = 0; i < sizeof special / sizeof *special; i++)
-        for (int j = 0; j < 6; j++) bad += !same(ffmt[j], special[i]);
+        for (int j = 0; j < NF; j++) bad += !same(ffmt[j], special[i]);
     CHECK(bad == 0, "random doubles and special values: %d mismatches", bad);
     char a[128], b[128];
-    snprintf(a, sizeof a, "%s|%c|%u|%lu|%04x|%d|%d|%%|%6s", "ab", 'x', 4000000000u, 123456789ul, 0xbeu, -17, 0, "q");
-    fmt_snprintf(b, sizeof b, "%s|%c|%u|%lu|%04x|%d|%d|%%|%6s", "ab", 'x', 4000000000u, 123456789ul, 0xbeu, -17, 0, "q");
+    snprintf(a, sizeof a, "%s|%c|%u|%lu|%04x|%d|%d|%%|%6s|%+d", "ab", 'x', 4000000000u, 123456789ul, 0xbeu, -17, 0, "q", 5);
+    fmt_snprintf(b, sizeof b, "%s|%c|%u|%lu|%04x|%d|%d|%%|%6s|%+d", "ab", 'x', 4000000000u, 123456789ul, 0xbeu, -17, 0, "q", 5);
     CHECK(strcmp(a, b) == 0, "integers and strings: libc \"%s\", fmt \"%s\"", a, b);
     CHECK(fmt_snprintf(b, 4, "%s", "abcdef") == 6 && strcmp(b, "abc") == 0, "truncation returns the full length");
     fmt_snprintf(b, sizeof b, "%q");

@@ -20,6 +20,7 @@ typedef struct {
     uint32_t worst;           /* the largest single tick, counts */
     uint32_t worst_index;     /* its sample index (0-based) */
     uint32_t overruns;        /* paced: a tick took longer than the period */
+    int truncated;            /* the tape held fewer samples than its header */
 } bench_stats_t;
 
 /* Open the tape at path (host file); paced = wait for the sampling-rate

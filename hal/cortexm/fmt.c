@@ -5,8 +5,8 @@
  * malloc, which the logger image must not link. This file gives the image its
  * own vsnprintf and snprintf (on the target they replace newlib's at link
  * time), implementing exactly the conversions the report uses:
- *   %s %c %d %u %lu %x (with 0-flag and width), %%, and %.Ng / %.Nf / %W.Nf
- * on doubles. Floating-point output is exact, as glibc's: the decimal digits
+ *   %s %c %d %u %lu %x (0 flag, width), %%, and %.Ng / %.Nf / %W.Nf on
+ * doubles, with the 0, + and space flags. Floating-point output is exact, as glibc's: the decimal digits
  * come from the binary value by big-integer arithmetic (no rounding
  * on the way) and the last digit is rounded half to even, so the host float
  * build (glibc) and the target print the same bytes for the same value
@@ -189,9 +189,14 @@ int vsnprintf(char *buf, size_t size, const char *f, va_list ap)
     for (; *f; f++) {
         if (*f != '%') { out(&s, *f); continue; }
         f++;
-        char pad = ' ';
+        char pad = ' ', sign = 0;
         int width = 0, prec = -1, lng = 0;
-        if (*f == '0') { pad = '0'; f++; }
+        for (;; f++) {
+            if (*f == '0') pad = '0';
+            else if (*f == '+') sign = '+';
+            else if (*f == ' ' && !sign) sign = ' ';
+            else break;
+        }
         while (*f >= '0' && *f <= '9') width = width * 10 + (*f++ - '0');
         if (*f == '.') { prec = 0; f++; while (*f >= '0' && *f <= '9') prec = prec * 10 + (*f++ - '0'); }
         while (*f == 'l') { lng = 1; f++; }
@@ -204,7 +209,7 @@ int vsnprintf(char *buf, size_t size, const char *f, va_list ap)
         case 'u': fmt_uint(&s, lng ? va_arg(ap, unsigned long) : va_arg(ap, unsigned), 10, width, pad); break;
         case 'x': fmt_uint(&s, lng ? va_arg(ap, unsigned long) : va_arg(ap, unsigned), 16, width, pad); break;
         case 'd': { long v = lng ? va_arg(ap, long) : va_arg(ap, int);
-                    if (v < 0) { out(&s, '-'); width--; }
+                    if (v < 0 || sign) { out(&s, v < 0 ? '-' : sign); width--; }
                     fmt_uint(&s, v < 0 ? 0ul - (unsigned long)v : (unsigned long)v, 10, width, pad); break; }
         case 'g': case 'f': {
             double v = va_arg(ap, double);
@@ -213,23 +218,26 @@ int vsnprintf(char *buf, size_t size, const char *f, va_list ap)
             if (neg) v = -v;
             if (v != v || v - v != 0) {
                 const char *t = v != v ? "nan" : "inf";
-                int len = 3 + neg;
+                char sg = (neg && v == v) ? '-' : sign;
+                int len = 3 + (sg != 0);
                 for (; width > len; width--) out(&s, ' ');
-                if (neg && v == v) out(&s, '-');
+                if (sg) out(&s, sg);
                 outs(&s, t, 3);
                 break;
             }
             if (prec < 0) prec = 6;
+            char sg = neg ? '-' : sign;
             if (*f == 'g') {
-                if (neg) out(&s, '-');
+                if (sg) out(&s, sg);
                 fmt_g(&s, v, prec);
             } else {
                 char t[360];
                 size_t n = prec > 17 ? 0 : fmt_f(t, v, prec);
                 if (n == 0) { outs(&s, "<?>", 3); break; }
-                int len = (int)n + neg;
-                for (; width > len; width--) out(&s, pad);
-                if (neg) out(&s, '-');
+                int len = (int)n + (sg != 0);
+                if (pad == ' ') for (; width > len; width--) out(&s, ' ');
+                if (sg) out(&s, sg);
+                for (; width > len; width--) out(&s, '0');
                 outs(&s, t, n);
             }
             break;

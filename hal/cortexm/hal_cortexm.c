@@ -115,7 +115,12 @@ int hal_sample_read(hal_sample_t *s)
     hal.in_tick = 0;
     if (hal.pos == hal.fill) {
         uint32_t want = hal.left < STAGE_SAMPLES ? hal.left : STAGE_SAMPLES;
-        if (want == 0 || read_all(hal.stage, want * TAPE_SAMPLE_BYTES)) return 0;
+        if (want == 0) return 0;
+        if (read_all(hal.stage, want * TAPE_SAMPLE_BYTES)) {
+            hal.st.truncated = 1;   /* the tape ended before its header said */
+            hal.left = 0;
+            return 0;
+        }
         hal.left -= want;
         hal.pos = 0;
         hal.fill = want;

@@ -11,7 +11,8 @@
  * tick and its sample, pacing overruns, stack high-water mark.
  * Exit status (QEMU's): 0 = the run completed and the report was written,
  * 2 = bad command line or tape, 3 = the logger refused the configuration,
- * 4 = the report did not fit, 128+n = fault n (startup.c; --fault executes
+ * 4 = the report did not fit, 5 = the tape ended early (no report),
+ * 128+n = fault n (startup.c; --fault executes
  * an undefined instruction to show it: HardFault, 131).
  */
 #include <stdio.h>
@@ -72,6 +73,7 @@ int main(void)
         if (logger.reports != seen && seen++ == 0) first = logger.report;
     if (logger.reports != seen && seen++ == 0) first = logger.report;
     bench_tick_close();
+    if (bench_stats()->truncated) { err("firmware: the tape ended early (truncated file)\n"); return 5; }
     if (!seen) {   /* as replay_run reports a run without an event */
         first.rate_hz = cfg.rate_hz;
         first.axes = cfg.axes;

@@ -166,7 +166,7 @@ int cmd_fit(int argc, char **argv)
         }
     pulse_opts_t po = {REC_AX, (int)cfc, t_end, v0, 0, mass};
     if (pulse_prepare(&pul[0], &rec[0], &po, err, sizeof err)) {
-        fprintf(stderr, "crashsim fit: %s\n", err);
+        fprintf(stderr, "crashsim fit: %s: %s\n", file, err);
         goto done;
     }
     if (!(pul[0].mass_kg > 0) && model_param_index(kind, "mass_kg") >= 0) {
@@ -201,7 +201,7 @@ int cmd_fit(int argc, char **argv)
             p2.v0_kmh = pul[0].v0_ms * 3.6;
         }
         if (pulse_prepare(&pul[1], &rec[1], &p2, err, sizeof err)) {
-            fprintf(stderr, "crashsim fit: %s\n", err);
+            fprintf(stderr, "crashsim fit: %s: %s\n", files[1], err);
             goto done;
         }
         if (is_vtv) { /* the crush of the pair is the approach, not one car's travel */

@@ -101,25 +101,25 @@ int pulse_prepare(pulse_t *p, const record_t *r, const pulse_opts_t *o, char *er
     int cfc = o->cfc > 0 ? o->cfc : 60;
     double v0_kmh = o->v0_given || o->v0_kmh > 0 ? o->v0_kmh : r->v0_kmh;
     if (ch < REC_AX || ch > REC_AZ || !r->ch[ch]) {
-        snprintf(err, errlen, "%s: no acceleration channel %c", r->name, "xyz"[ch < 0 || ch > 2 ? 0 : ch]);
+        snprintf(err, errlen, "no acceleration channel %c", "xyz"[ch < 0 || ch > 2 ? 0 : ch]);
         return -1;
     }
     if (o->v0_given ? !(v0_kmh >= 0) : !(v0_kmh > 0)) {
-        snprintf(err, errlen, "%s: impact speed unknown (give --v0 KMH)", r->name);
+        snprintf(err, errlen, "impact speed unknown (give --v0 KMH)");
         return -1;
     }
     if (!(r->dt_s > 0) || r->n == 0) {
-        snprintf(err, errlen, "%s: no samples", r->name);
+        snprintf(err, errlen, "no samples");
         return -1;
     }
     double fs = 1 / r->dt_s;
     if (fs < 10.0 * cfc) {
-        snprintf(err, errlen, "%s: sampling rate %.0f Hz is below 10 x CFC %d", r->name, fs, cfc);
+        snprintf(err, errlen, "sampling rate %.0f Hz is below 10 x CFC %d", fs, cfc);
         return -1;
     }
     size_t i0 = record_index(r, 0.0);
     if (i0 + 10 > r->n) {
-        snprintf(err, errlen, "%s: fewer than 10 samples at t >= 0", r->name);
+        snprintf(err, errlen, "fewer than 10 samples at t >= 0");
         return -1;
     }
     const double *a = r->ch[ch];
@@ -130,13 +130,13 @@ int pulse_prepare(pulse_t *p, const record_t *r, const pulse_opts_t *o, char *er
     }
     double *y = malloc(sizeof(double) * r->n);
     if (!y) {
-        snprintf(err, errlen, "%s: out of memory", r->name);
+        snprintf(err, errlen, "out of memory");
         return -1;
     }
     for (size_t i = 0; i < r->n; i++) y[i] = (a[i] - zero) * CS_G;
     if (j211_filter(y, y, r->n, fs, cfc, J211_SAE)) {
         free(y);
-        snprintf(err, errlen, "%s: CFC %d filter failed", r->name, cfc);
+        snprintf(err, errlen, "CFC %d filter failed", cfc);
         return -1;
     }
     double noise = 0;
@@ -150,7 +150,7 @@ int pulse_prepare(pulse_t *p, const record_t *r, const pulse_opts_t *o, char *er
                               o->mass_kg > 0 ? o->mass_kg : r->mass_kg, cfc, e2, sizeof e2);
     free(y);
     if (rc) {
-        snprintf(err, errlen, "%s: %s", r->name, e2);
+        snprintf(err, errlen, "%s", e2);
         return -1;
     }
     /* Cut the window: t_end given, or the end of the pulse plus a margin. */
@@ -158,7 +158,7 @@ int pulse_prepare(pulse_t *p, const record_t *r, const pulse_opts_t *o, char *er
                  : p->t_sep_s < p->t_end_s ? p->t_sep_s + END_MARGIN_S : p->t_end_s;
     size_t nw = (size_t)floor(t_end / p->dt_s + 1e-9) + 1;
     if (nw < 10) {
-        snprintf(err, errlen, "%s: window 0..%g s holds fewer than 10 samples", r->name, t_end);
+        snprintf(err, errlen, "window 0..%g s holds fewer than 10 samples", t_end);
         pulse_free(p);
         return -1;
     }

@@ -19,6 +19,7 @@ typedef struct {
     uint32_t ticks;           /* ticks measured */
     uint32_t worst;           /* the largest single tick, counts */
     uint32_t worst_index;     /* its sample index (0-based) */
+    uint32_t last;            /* the latest closed tick, counts */
     uint32_t overruns;        /* paced: a tick took longer than the period */
     int truncated;            /* the tape held fewer samples than its header */
 } bench_stats_t;
@@ -26,6 +27,11 @@ typedef struct {
 /* Open the tape at path (host file); paced = wait for the sampling-rate
  * timer before each sample. Returns 0, or < 0 (no file, bad header). */
 int bench_open(const char *path, int paced, bench_config_t *cfg);
+
+/* Leave the bench's own bookkeeping between two logger ticks out of the
+ * measured tick. */
+void bench_pause(void);
+void bench_resume(void);
 
 /* End the measurement of the tick in progress (call after the last one). */
 void bench_tick_close(void);

@@ -36,6 +36,7 @@ static struct {
     uint32_t clk_last;             /* timer 0 value at the last clock read */
     uint64_t clk_ticks;
     uint32_t t_start;              /* timer 0 when the current tick began */
+    uint32_t t_pause;              /* timer 0 at bench_pause */
     int in_tick;
     bench_stats_t st;
 } hal;
@@ -104,6 +105,7 @@ static void tick_end(uint32_t now)
 {
     uint32_t d = hal.t_start - now;   /* down-counter */
     hal.st.sum += d;
+    hal.st.last = d;
     if (d > hal.st.worst) { hal.st.worst = d; hal.st.worst_index = hal.st.ticks; }
     hal.st.ticks++;
 }
@@ -138,6 +140,17 @@ int hal_sample_read(hal_sample_t *s)
     hal.in_tick = 1;
     hal.t_start = TIMER0->value;
     return 1;
+}
+
+void bench_pause(void)
+{
+    hal.t_pause = TIMER0->value;
+}
+
+void bench_resume(void)
+{
+    /* the tick's start moves by the pause (down-counter) */
+    if (hal.in_tick) hal.t_start -= hal.t_pause - TIMER0->value;
 }
 
 void bench_tick_close(void)

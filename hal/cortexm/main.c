@@ -8,7 +8,9 @@
  * the same report (hal/report.c; JSON by default, --text for the summary)
  * on stdout. The logger's own console lines go to stderr, and so does one
  * "target:" line with the bench figures: ticks, timer-0 counts, the worst
- * tick and its sample, pacing overruns, stack high-water mark.
+ * tick and its sample, pacing overruns, stack high-water mark; and one
+ * "target-ticks:" line: for each kind of tick (armed, trigger, event, close,
+ * report) its count, total and worst in timer-0 counts.
  * Exit status (QEMU's): 0 = the run completed and the report was written,
  * 2 = bad command line or tape, 3 = the logger refused the configuration,
  * 4 = the report did not fit, 5 = the tape ended early (no report),
@@ -31,6 +33,27 @@ static bench_config_t bench;
 static char text[4096];
 
 static void err(const char *s) { sh_write(sh_stderr(), s, strlen(s)); }
+
+/* Ticks by what the logger did in them (the tick that fires the trigger and
+ * the one that closes the event are the expensive candidates). */
+enum { K_ARMED, K_TRIGGER, K_EVENT, K_CLOSE, K_REPORT, K_KINDS };
+static const char *const kind_name[K_KINDS] = { "armed", "trigger", "event", "close", "report" };
+static struct { uint32_t n, worst; uint64_t sum; } kinds[K_KINDS];
+
+static int kind_of(int before, int after)
+{
+    int ev_b = before == LOGGER_IN_EVENT || before == LOGGER_POST_EVENT;
+    if (before == LOGGER_ARMED) return after == LOGGER_ARMED || after == LOGGER_DONE ? K_ARMED : K_TRIGGER;
+    if (ev_b) return after == LOGGER_REPORT || after == LOGGER_DONE ? K_CLOSE : K_EVENT;
+    return K_REPORT;
+}
+
+static void account(int k, uint32_t counts)
+{
+    kinds[k].n++;
+    kinds[k].sum += counts;
+    if (counts > kinds[k].worst) kinds[k].worst = counts;
+}
 
 static uint32_t stack_used(void)
 {
@@ -68,11 +91,20 @@ int main(void)
     if (logger_init(&logger, &cfg) != 0) { err("firmware: the logger cannot run this source\n"); return 3; }
 
     static logger_report_t first;
-    uint32_t seen = 0;
-    while (logger_tick(&logger) != LOGGER_DONE)
+    uint32_t seen = 0, closed = 0;
+    int kind = K_ARMED, state;
+    const bench_stats_t *st = bench_stats();
+    do {
+        int before = logger.state;
+        bench_resume();
+        state = logger_tick(&logger);
+        bench_pause();
+        if (st->ticks != closed) { account(kind, st->last); closed = st->ticks; }  /* the previous tick */
+        kind = kind_of(before, state);
         if (logger.reports != seen && seen++ == 0) first = logger.report;
-    if (logger.reports != seen && seen++ == 0) first = logger.report;
+    } while (state != LOGGER_DONE);
     bench_tick_close();
+    if (st->ticks != closed) account(kind, st->last);
     if (bench_stats()->truncated) { err("firmware: the tape ended early (truncated file)\n"); return 5; }
     if (!seen) {   /* as replay_run reports a run without an event */
         first.rate_hz = cfg.rate_hz;
@@ -87,13 +119,18 @@ int main(void)
     if (n < 0) { err("firmware: report too long\n"); return 4; }
     sh_write(sh_stdout(), text, (size_t)n);
 
-    const bench_stats_t *st = bench_stats();
     n = snprintf(text, sizeof text,
                  "target: ticks %lu counts %lu worst %lu at %lu overruns %lu stack %lu of %lu logger_bytes %lu\n",
                  (unsigned long)st->ticks, (unsigned long)st->sum,
                  (unsigned long)st->worst, (unsigned long)st->worst_index, (unsigned long)st->overruns,
                  (unsigned long)stack_used(), (unsigned long)((uintptr_t)__stack_top - (uintptr_t)__stack_limit),
                  (unsigned long)sizeof logger);
+    sh_write(sh_stderr(), text, (size_t)n);
+    n = snprintf(text, sizeof text, "target-ticks:");
+    for (int k = 0; k < K_KINDS; k++)
+        n += snprintf(text + n, sizeof text - (size_t)n, " %s %lu %lu %lu", kind_name[k], (unsigned long)kinds[k].n,
+                      (unsigned long)kinds[k].sum, (unsigned long)kinds[k].worst);
+    n += snprintf(text + n, sizeof text - (size_t)n, "\n");
     sh_write(sh_stderr(), text, (size_t)n);
     return 0;
 }

@@ -7,8 +7,10 @@
 # HAL reads it when it hands out a sample and when the core asks for the
 # next, so a tick is all the core does for one sample (filters, ASI,
 # kinematics, logger, prediction, report output), the HAL's own tape
-# decoding excluded. Resolution 40 instructions per tick (averages are
-# unbiased). Cross-check and profile: a TCG plugin
+# decoding and the bench's own bookkeeping excluded. Resolution 40
+# instructions per tick (averages are unbiased). Ticks are also split by what
+# the logger did in them: armed, the trigger tick, in event, the tick that
+# closes the event, the report ticks. Cross-check and profile: a TCG plugin
 # (tests/target/insn_plugin.c) counts every executed instruction per
 # function. Input: the 3-axis synthetic crash (tests/target/pulse.c three,
 # 10 kHz, 0.42 s, one event), and the same with the prediction on (Table F.1
@@ -47,6 +49,13 @@ echo "  3-axis pipeline at 10 kHz, $n3 samples, one crash (50 km/h):"
 echo "    instructions per sample (average, timer 0):   $avg3"
 echo "    worst single tick:                            $worst3 (sample $at3, +-40)"
 echo "    with prediction (Table F.1 model): average    $avgp, worst tick $worstp (sample $atp)"
+echo "    by kind of tick (instructions: ticks, average, worst):"
+for f in three three_p; do
+    sed -n 's/^target-ticks: //p' "$W/$f.err" | awk -v f="$f" '{
+        printf "      %-14s", (f == "three" ? "no prediction" : "prediction");
+        for (i = 1; i <= NF; i += 4) printf " %s %d/%.0f/%d", $i, $(i+1), ($(i+1) ? 40 * $(i+2) / $(i+1) : 0), 40 * $(i+3);
+        printf "\n" }'
+done
 echo "  paced at 10 kHz by timer 1 (WFI between samples): ${over:-?} overruns in $n3 ticks"
 echo "  1-axis NHTSA 10146 recording: average $avg1, worst tick $worst1"
 echo "  whole run by the instruction-count plugin: $total instructions (startup, design, tape reading and report included)"

@@ -245,6 +245,19 @@ static int collect_seeds(ctx_t *c, double *zs, int max)
         for (int s = 0; s < ne && ns < max; s++) to_coords(c, full + (size_t)s * np, zs + (size_t)ns++ * c->nf);
         free(full);
     }
+    if (ns == 0 && (o->method == FIT_NM || o->method == FIT_LM)) {
+        /* A local method needs a valid start: the box centre, with the knots
+         * of each curve spread over their range (the centre would make them
+         * coincide). */
+        double *z = zs;
+        for (int j = 0; j < c->nf; j++) z[j] = 0.5 * (c->lo[j] + c->hi[j]);
+        for (int g = 0; g < c->ngr; g++)
+            for (int a = 0; a < c->grn[g]; a++) {
+                int j = c->gr[g][a];
+                z[j] = c->lo[j] + (c->hi[j] - c->lo[j]) * (a + 1) / (c->grn[g] + 1);
+            }
+        ns = 1;
+    }
     return ns;
 }
 

@@ -50,6 +50,10 @@ $CS fit --model pwlpm $REC --optimizer cmaes --evals 3000 --json >"$d/c.json" 2>
     && pass || flunk "--optimizer cmaes runs"
 $CS fit --model pwlpm $REC --optimizer ga --evals 2000 --json >"$d/g.json" 2>/dev/null && grep -q '"optimizer": "ga"' "$d/g.json" \
     && pass || flunk "--optimizer ga runs"
+for m in nm lm; do # local methods alone start from the box centre with the knots spread
+    $CS fit --model pwlpm $REC --optimizer $m --evals 1500 --json >"$d/l.json" 2>/dev/null \
+        && grep -q "\"optimizer\": \"$m\"" "$d/l.json" && pass || flunk "--optimizer $m runs from no seed"
+done
 # --set fixes a fitted parameter
 $CS fit --model pwlpm $REC --set x1_m=0.2 --json >"$d/x.json" 2>/dev/null && grep -q '"x1_m": 0.2,' "$d/x.json" \
     && grep -q '"free": 11' "$d/x.json" && pass || flunk "--set x1_m=0.2 fixes x1_m"

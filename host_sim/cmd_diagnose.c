@@ -92,6 +92,8 @@ static void print_json(const diag_result_t *r)
     printf(", \"sigma_pre_impact_g\": "); json_num(r->sigma_pre_g);
     printf(", \"sigma_above_%.0f_hz_g\": ", DIAG_SPLIT_HZ); json_num(r->sigma_hf_g);
     printf(", \"n_eff\": "); json_num(r->n_eff);
+    printf(", \"residual_low_band_g\": "); json_num(r->rms_low_g);
+    printf(", \"noise_low_band_g\": "); json_num(r->noise_low_g);
     printf("},\n  \"excess_explained\": "); json_num(r->excess_explained);
     printf(",\n  \"rebound_kmh\": {\"before\": "); json_num(r->rebound_before_kmh);
     printf(", \"after\": "); json_num(r->rebound_after_kmh);

@@ -86,8 +86,9 @@ static void sentence(diag_result_t *r, const diag_pulse_t *p)
                      100 * r->excess_explained, r->sigma_g);
     } else if (!strcmp(r->finding, "none")) {
         snprintf(r->explanation, sizeof r->explanation,
-                 "the base model explains the record to within its noise: residual %.2f g rms against noise "
-                 "%.2f g; %s", r->rmse_base_g, r->sigma_g, where);
+                 "the base model explains the record to within its noise: residual below %.0f Hz %.3f g rms "
+                 "against %.3f g of noise there (residual %.2f g rms in all, noise %.2f g); %s", DIAG_SPLIT_HZ,
+                 r->rms_low_g, r->noise_low_g, r->rmse_base_g, r->sigma_g, where);
     } else {
         snprintf(r->explanation, sizeof r->explanation,
                  "%s; the residual (%.2f g rms) exceeds the noise (%.2f g) but no catalogue extension explains "
@@ -101,14 +102,40 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
 {
     memset(r, 0, sizeof *r);
     r->best = -1;
-    if (diag_sim_alloc(&r->sim_base, p->n) || diag_sim_alloc(&r->sim_aug, p->n)) goto fail;
-    if (diag_fit_base(&r->base, p) || diag_simulate(&r->base, p, &r->sim_base)) goto fail;
-
     size_t n = p->n;
     double *ra = malloc(n * sizeof *ra), *rv = malloc(n * sizeof *rv), *rx = malloc(n * sizeof *rx);
-    double *ra2 = malloc(n * sizeof *ra2);
-    if (!ra || !rv || !rx || !ra2) { free(ra); free(rv); free(rx); free(ra2); goto fail; }
-    double ssr0 = 0, peak = 0, dmax = 0;
+    double *ra2 = malloc(n * sizeof *ra2), *lo = malloc(n * sizeof *lo);
+    const ext_t *ce[DIAG_MAX_CAND];
+    diag_sim_t s;
+    memset(&s, 0, sizeof s);
+    if (!ra || !rv || !rx || !ra2 || !lo || diag_sim_alloc(&s, n)) goto fail;
+    if (diag_sim_alloc(&r->sim_base, n) || diag_sim_alloc(&r->sim_aug, n)) goto fail;
+    if (diag_fit_base(&r->base, p)) goto fail;
+
+    /* every extension, fitted with the base parameters free */
+    for (int i = 0; ext_at(i) && r->n_cand < DIAG_MAX_CAND; i++) {
+        const ext_t *e = ext_at(i);
+        diag_cand_t *c = &r->cand[r->n_cand];
+        if (e->needs_occupant) continue;
+        memset(c, 0, sizeof *c);
+        c->effect = e->kind->name;
+        if (diag_fit_ext(&c->model, e->kind, &r->base, p)) continue;
+        ce[r->n_cand++] = e;
+    }
+    /* an extension's fit is also a new start for the base: the comparison
+     * must be against the best base found, not against a local minimum */
+    double ssr0 = diag_ssr(&r->base, p, &s);
+    for (int i = 0; i < r->n_cand; i++) {
+        model_t t = r->base;
+        if (isfinite(diag_refit_base(&t, &r->cand[i].model, p))) {
+            double f = diag_ssr(&t, p, &s);
+            if (f < ssr0) { ssr0 = f; r->base = t; }
+        }
+    }
+    if (diag_simulate(&r->base, p, &r->sim_base)) goto fail;
+
+    double peak = 0, dmax = 0;
+    ssr0 = 0;
     for (size_t i = 0; i < n; i++) {
         ra[i] = r->sim_base.a_g[i] - p->a_g[i];
         rv[i] = r->sim_base.v_ms[i] - p->v_ms[i];
@@ -122,6 +149,16 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
     r->sigma_pre_g = p->sigma_pre_g;
     r->sigma_hf_g = diag_rms_above(ra, n, 1 / p->dt_s, DIAG_SPLIT_HZ);
     r->sigma_g = fmax(r->sigma_pre_g, r->sigma_hf_g);
+    /* misfit test in the band where lumped-model physics lives */
+    if (diag_lowpass(ra, n, (size_t)lround(1 / (p->dt_s * DIAG_SPLIT_HZ)) | 1, lo)) goto fail;
+    double s2 = 0;
+    for (size_t i = 0; i < n; i++) s2 += lo[i] * lo[i];
+    r->rms_low_g = sqrt(s2 / (double)n);
+    /* white noise measured before impact, carried into the band; ringing
+     * (150-900 Hz) barely reaches it. Without a pre-impact record, the
+     * residual above the band stands in (an overestimate). */
+    r->noise_low_g = (r->sigma_pre_g > 0 ? r->sigma_pre_g : r->sigma_hf_g) * p->low_ratio;
+    r->misfit = r->rms_low_g > DIAG_LOW_FACTOR * r->noise_low_g;
     r->t_mc = r->sim_base.t_mc;
     r->t_sep = r->sim_base.t_sep;
     double scale[3] = {fmax(peak, 1e-9), p->v0_ms, fmax(dmax, 1e-9)};
@@ -129,16 +166,10 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
 
     int k0 = diag_n_free(r->base.kind);
     double ic0 = diag_ic(ssr0, n, r->n_eff, k0), t_end = (double)n * p->dt_s;
-    diag_sim_t s;
-    if (diag_sim_alloc(&s, n)) { free(ra); free(rv); free(rx); free(ra2); diag_sim_free(&s); goto fail; }
-    for (int i = 0; ext_at(i) && r->n_cand < DIAG_MAX_CAND; i++) {
-        const ext_t *e = ext_at(i);
-        if (e->needs_occupant) continue;
-        diag_cand_t *c = &r->cand[r->n_cand];
-        memset(c, 0, sizeof *c);
-        c->effect = e->kind->name;
-        if (diag_fit_ext(&c->model, e->kind, &r->base, p) || diag_simulate(&c->model, p, &s)) continue;
-        r->n_cand++;
+    for (int i = 0; i < r->n_cand; i++) {
+        diag_cand_t *c = &r->cand[i];
+        const ext_t *e = ce[i];
+        if (diag_simulate(&c->model, p, &s)) { c->delta_ic = INFINITY; c->why_not = "cannot be simulated"; continue; }
         double ssr = 0, gain = 0, gain_in = 0, len_in = 0;
         for (size_t j = 0; j < n; j++) {
             ra2[j] = s.a_g[j] - p->a_g[j];
@@ -162,17 +193,19 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
         c->valid = 1;
         if (e->event && isnan(s.t_event)) { c->valid = 0; c->why_not = "its event never happens"; }
         else if (gain <= 0) { c->valid = 0; c->why_not = "no improvement"; }
-        else if (c->gain_in_region < fmax(0.25, len_in / (double)n) - 1e-12) {
+        else if (gain_in <= 0) { c->valid = 0; c->why_not = "no improvement where its physics acts"; }
+        else if (e->region == EXT_AFTER_SEP && len_in < (double)n && c->gain_in_region < DIAG_MIN_IN_REGION) {
+            /* an offset shows after separation, where the body is at rest; a
+             * better fit of the pulse alone is the base refit's doing */
             c->valid = 0;
             c->why_not = "the improvement lies outside where its physics acts";
         }
     }
-    diag_sim_free(&s);
-    free(ra); free(rv); free(rx); free(ra2);
     qsort(r->cand, (size_t)r->n_cand, sizeof r->cand[0], cmp_cand);
 
-    for (int i = 0; i < r->n_cand; i++)
-        if (r->cand[i].valid && r->cand[i].delta_ic < DIAG_DELTA_IC) { r->best = i; break; }
+    if (r->misfit)
+        for (int i = 0; i < r->n_cand; i++)
+            if (r->cand[i].valid && r->cand[i].delta_ic < DIAG_DELTA_IC) { r->best = i; break; }
     compare(&r->before, p, &r->sim_base);
     r->rebound_before_kmh = rebound_kmh(r->sim_base.v_ms, n);
     if (r->best >= 0) {
@@ -186,14 +219,18 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
     } else {
         r->augmented = r->base;
         diag_simulate(&r->augmented, p, &r->sim_aug);
-        r->complete = r->rmse_base_g <= DIAG_NOISE_FACTOR * r->sigma_g;
+        r->complete = !r->misfit;
         r->finding = r->complete ? "none" : "unexplained";
     }
     compare(&r->after, p, &r->sim_aug);
     r->rebound_after_kmh = rebound_kmh(r->sim_aug.v_ms, n);
     sentence(r, p);
+    free(ra); free(rv); free(rx); free(ra2); free(lo);
+    diag_sim_free(&s);
     return 0;
 fail:
+    free(ra); free(rv); free(rx); free(ra2); free(lo);
+    diag_sim_free(&s);
     diag_result_free(r);
     return -1;
 }

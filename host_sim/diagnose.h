@@ -12,8 +12,14 @@
  *      each window's crash phase and the quantity it shows most in;
  *   5. refit every catalogue extension (host_sim/ext_*.c) with the base
  *      parameters free and score it by BIC on N_eff; a candidate counts only
- *      when its parameters leave the "no effect" end of their range and most
- *      of its improvement lies where its physics acts.
+ *      when its event happens (the engine reaches the barrier), the fit
+ *      improves where its physics acts (after maximum crush, after the gap
+ *      closes, ...), and, for an offset, a quarter of the improvement lies
+ *      after separation. Improvement elsewhere is expected: with the physics
+ *      added, the base parameters stop compensating for it;
+ *   6. when the base residual below DIAG_SPLIT_HZ exceeds the noise there
+ *      (the misfit test), name the best valid candidate with delta BIC <
+ *      DIAG_DELTA_IC, or else `unexplained`; without misfit, `none`.
  * Pure helpers (stats, windows) are separate so they can be tested against
  * hand-derived values.
  */
@@ -23,12 +29,17 @@
 #include <stddef.h>
 #include "metrics.h"
 #include "model.h"
+#include "pulse.h"
 #include "record.h"
 
 #define DIAG_CFC 60
 #define DIAG_SPLIT_HZ 40.0       /* residual above this is noise to a lumped model */
 #define DIAG_DELTA_IC (-6.0)     /* "strong" evidence on the BIC scale (Kass-Raftery) */
 #define DIAG_NOISE_FACTOR 1.5    /* residual rms within this many sigma = noise */
+#define DIAG_LOW_FACTOR 1.5      /* low-band residual above this many noise rms = misfit: the
+                                    99th percentile of the rms of ~13 independent normal samples
+                                    (2 * 40 Hz * 0.16 s) is 1.46 sigma */
+#define DIAG_MIN_IN_REGION 0.25  /* sensor_offset: least share of the SSR drop after separation */
 #define DIAG_MAX_WIN 16
 #define DIAG_MAX_CAND 12
 #define DIAG_MAX_EXT_P 4
@@ -44,6 +55,14 @@ double diag_neff_ratio_cfc(double fs_hz, int cfc);
 
 /* BIC on the effective sample count: n_eff * ln(ssr / n) + k * ln(n_eff). */
 double diag_ic(double ssr, size_t n, double n_eff, int k);
+
+/* Three passes of a w-point moving average: a low-pass whose sidelobes
+ * (sinc^3) keep 150-900 Hz ringing out of the band below fs/w. 0 or -1. */
+int diag_lowpass(const double *x, size_t n, size_t w, double *out);
+
+/* Rms ratio of white noise through the CFC filter and then diag_lowpass
+ * over one period of f_hz, to white noise through the CFC filter alone. */
+double diag_low_ratio_cfc(double fs_hz, int cfc, double f_hz);
 
 /* Centered moving average of width w samples (odd; shrinks at the ends). */
 void diag_smooth(const double *x, size_t n, size_t w, double *out);
@@ -92,6 +111,9 @@ typedef struct {
     double mass_kg, v0_ms;
     double sigma_pre_g;     /* filtered pre-impact std (0 when too short) */
     double neff_ratio;
+    double low_ratio;       /* diag_low_ratio_cfc at DIAG_SPLIT_HZ */
+    pulse_t cal;            /* the same window prepared for fit.h (host_sim/pulse.h) */
+    int has_cal;
 } diag_pulse_t;
 
 /* Prepare the pulse from channel 0 of r. Returns 0 or -1 with err. */
@@ -115,13 +137,19 @@ int diag_simulate(const model_t *m, const diag_pulse_t *p, diag_sim_t *s);
 /* Sum of squared acceleration residuals (g^2) of m over the pulse. */
 double diag_ssr(const model_t *m, const diag_pulse_t *p, diag_sim_t *scratch);
 
-/* Fit the base pwlpm to the pulse: equation-error NNLS starts on a knot
- * grid, then Levenberg-Marquardt. Fills m. Returns 0 or -1. */
+/* Fit the base pwlpm to the pulse: the calibration's global fit (fit.h:
+ * NNLS seeds, DE, LM) and equation-error NNLS starts on a knot grid, each
+ * polished by Levenberg-Marquardt on the filtered objective; the best wins.
+ * Fills m. Returns 0 or -1. */
 int diag_fit_base(model_t *m, const diag_pulse_t *p);
 
 /* Fit kind k (an extension) starting from the base fit, with every free
  * parameter free, from the extension's own starting values. 0 or -1. */
 int diag_fit_ext(model_t *m, const model_kind_t *k, const model_t *base, const diag_pulse_t *p);
+
+/* Refit base m starting from the base part of an extension's fit `from`
+ * (a second start for the base); keeps the better. Returns its SSR. */
+double diag_refit_base(model_t *m, const model_t *from, const diag_pulse_t *p);
 
 /* Number of fitted (non-input) parameters. */
 int diag_n_free(const model_kind_t *k);
@@ -153,6 +181,8 @@ typedef struct {
     model_t base, augmented;           /* augmented = base when none */
     metrics_t before, after;
     double sigma_g, sigma_pre_g, sigma_hf_g, n_eff, rmse_base_g;
+    double rms_low_g, noise_low_g;     /* base residual below DIAG_SPLIT_HZ, and the noise's share there */
+    int misfit;                        /* rms_low_g > DIAG_LOW_FACTOR * noise_low_g */
     double excess_explained;           /* share of the excess over noise */
     double rebound_before_kmh, rebound_after_kmh;
     double t_mc, t_sep;

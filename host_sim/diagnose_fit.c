@@ -15,6 +15,7 @@
 #include <string.h>
 #include "diagnose.h"
 #include "ext.h"
+#include "fit.h"
 #include "j211.h"
 #include "nnls.h"
 #include "opt.h"
@@ -45,14 +46,16 @@ int diag_pulse_make(diag_pulse_t *p, const record_t *r, double mass_kg, double v
         snprintf(err, errlen, "%s: sampling rate %.0f Hz too low for CFC %d", r->name, fs, DIAG_CFC);
         return -1;
     }
-    /* pre-impact: mean of the raw samples, noise of the filtered ones away
-     * from both ends (the phaseless filter smears the impact backward) */
-    size_t guard = (size_t)lround(0.003 * fs), a = guard, b = i0 > guard ? i0 - guard : 0;
+    /* pre-impact: mean and spread of the raw samples; the spread is carried
+     * through the filter by its white-noise gain sqrt(sum h^2) (= sqrt of
+     * the N_eff ratio, as sum h = 1), because the filtered pre-impact samples
+     * themselves are contaminated by the phaseless filter's view of the impact */
     double mean = 0;
+    p->neff_ratio = diag_neff_ratio_cfc(fs, DIAG_CFC);
     if (i0 >= 20) {
-        for (size_t i = 0; i + guard / 3 < i0; i++) mean += r->ch[REC_AX][i];
-        mean /= (double)(i0 - guard / 3);
-        if (b > a + 30) p->sigma_pre_g = diag_std(y + a, b - a);
+        for (size_t i = 0; i < i0; i++) mean += r->ch[REC_AX][i];
+        mean /= (double)i0;
+        p->sigma_pre_g = diag_std(r->ch[REC_AX], i0) * sqrt(p->neff_ratio);
     }
     size_t n = r->n - i0, nmax = (size_t)lround(MAX_PULSE_S * fs);
     if (n > nmax) n = nmax;
@@ -73,7 +76,16 @@ int diag_pulse_make(diag_pulse_t *p, const record_t *r, double mass_kg, double v
         p->v_ms[i] = p->v_ms[i - 1] + 0.5 * (p->a_g[i - 1] + p->a_g[i]) * G0 * p->dt_s;
         p->x_m[i] = p->x_m[i - 1] + 0.5 * (p->v_ms[i - 1] + p->v_ms[i]) * p->dt_s;
     }
-    p->neff_ratio = diag_neff_ratio_cfc(fs, DIAG_CFC);
+    pulse_opts_t po;
+    memset(&po, 0, sizeof po);
+    po.cfc = DIAG_CFC;
+    po.t_end_s = (double)(n - 1) * r->dt_s;
+    po.v0_kmh = v0_kmh;
+    po.v0_given = 1;
+    po.mass_kg = mass_kg;
+    char perr[256];
+    p->has_cal = pulse_prepare(&p->cal, r, &po, perr, sizeof perr) == 0 && p->cal.n == n;
+    p->low_ratio = diag_low_ratio_cfc(fs, DIAG_CFC, DIAG_SPLIT_HZ);
     return 0;
 }
 
@@ -81,6 +93,8 @@ void diag_pulse_free(diag_pulse_t *p)
 {
     free(p->a_g); free(p->v_ms); free(p->x_m);
     p->a_g = p->v_ms = p->x_m = NULL;
+    if (p->has_cal) pulse_free(&p->cal);
+    p->has_cal = 0;
 }
 
 int diag_sim_alloc(diag_sim_t *s, size_t n)
@@ -346,7 +360,33 @@ int diag_fit_base(model_t *m, const diag_pulse_t *p)
         double g = lsq(&cand[s], p, 1500);
         if (g < f) { f = g; *m = cand[s]; }
     }
+    if (p->has_cal) {
+        fit_opts_t o;
+        fit_result_t res;
+        char err[256];
+        memset(&o, 0, sizeof o);
+        o.model = *m;
+        o.ch[0] = &p->cal;
+        o.method = FIT_DEFAULT;
+        o.seed = 1;
+        o.substeps = (int)ceil(p->dt_s / MAX_H_S);
+        if (fit_run(&o, &res, err, sizeof err) == 0) {
+            model_t t = res.model;
+            t.p[8] = m->p[8];
+            double g = lsq(&t, p, 1500);
+            if (g < f) { f = g; *m = t; }
+        }
+    }
     return isfinite(f) ? 0 : -1;
+}
+
+double diag_refit_base(model_t *m, const model_t *from, const diag_pulse_t *p)
+{
+    model_t t = *m;
+    for (int j = 0; j < EXT_N_BASE; j++) t.p[j] = from->p[j];
+    double f = lsq(&t, p, 1200);
+    if (isfinite(f)) *m = t;
+    return f;
 }
 
 int diag_fit_ext(model_t *m, const model_kind_t *k, const model_t *base, const diag_pulse_t *p)

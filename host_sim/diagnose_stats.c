@@ -39,6 +39,17 @@ void diag_smooth(const double *x, size_t n, size_t w, double *out)
     }
 }
 
+int diag_lowpass(const double *x, size_t n, size_t w, double *out)
+{
+    double *t = malloc(n * sizeof *t);
+    if (!t) return -1;
+    diag_smooth(x, n, w, out);
+    diag_smooth(out, n, w, t);
+    diag_smooth(t, n, w, out);
+    free(t);
+    return 0;
+}
+
 double diag_std(const double *x, size_t n)
 {
     if (n < 2) return 0;
@@ -58,4 +69,23 @@ double diag_rms_above(const double *x, size_t n, double fs_hz, double f_hz)
     for (size_t i = 0; i < n; i++) s += (x[i] - lo[i]) * (x[i] - lo[i]);
     free(lo);
     return sqrt(s / (double)n);
+}
+
+double diag_low_ratio_cfc(double fs_hz, int cfc, double f_hz)
+{
+    size_t n = (size_t)(0.4 * fs_hz) | 1;
+    double *x = calloc(n, sizeof *x), *y = calloc(n, sizeof *y);
+    double r = 1;
+    if (x && y) {
+        x[n / 2] = 1;
+        if (!j211_filter(x, x, n, fs_hz, cfc, J211_SAE)) {
+            diag_lowpass(x, n, (size_t)lround(fs_hz / f_hz) | 1, y);
+            double a = 0, b = 0;
+            for (size_t i = 0; i < n; i++) { a += y[i] * y[i]; b += x[i] * x[i]; }
+            r = b > 0 ? sqrt(a / b) : 1;
+        }
+    }
+    free(x);
+    free(y);
+    return r;
 }

@@ -1,12 +1,14 @@
 /* ext_barrier_compliance.c - the barrier face has its own mass on a support
  * stiffness barrier_mass_kg*(2 pi barrier_frequency_hz)^2 (10% damping);
- * the vehicle's crush law acts between vehicle and barrier face. */
+ * the vehicle's crush law acts between vehicle and barrier face. The range
+ * stops at 80 Hz: above it a barrier resonance looks like the structural
+ * ringing every CFC 60 record carries, and fitting it would fit noise. */
 #include <math.h>
 #include "ext.h"
 
 #define ZETA 0.1
 static const model_param_t params[] = {EXT_PWLPM_PARAMS, {"barrier_mass_kg", 50, 5000, MP_LOG},
-                                       {"barrier_frequency_hz", 5, 1000, MP_LOG}};
+                                       {"barrier_frequency_hz", 5, 80, MP_LOG}};
 extern const model_kind_t model_pwlpm;
 
 static int build(const double *p, model_sys_t *sys, char *err, unsigned long errlen)
@@ -28,7 +30,7 @@ const model_kind_t model_barrier_compliance = {
 
 static int start(int i, double mass_kg, double dmax_m, double *ext)
 {
-    static const double f[] = {20, 60, 150};
+    static const double f[] = {15, 30, 60};
     (void)dmax_m;
     if (i < 3) { ext[0] = 0.5 * mass_kg; ext[1] = f[i]; }
     return 3;

@@ -16,4 +16,5 @@ all: $(BUILD)/crashsynth $(BUILD)/prove
 .PHONY: prove
 prove: $(BUILD)/crashsim $(BUILD)/prove
 	@mkdir -p $(BUILD)/prove-data
-	$(BUILD)/prove $(BUILD)/crashsim $(BUILD)/prove-data
+	@cp $(BUILD)/crashsim $(BUILD)/prove-data/crashsim   # a private copy: rebuilds cannot race the run
+	$(BUILD)/prove $(BUILD)/prove-data/crashsim $(BUILD)/prove-data

@@ -61,6 +61,20 @@ static int finding_index(const char *f)
     return SYN_EFFECTS; /* unexplained (or anything else) */
 }
 
+/* Write case number ci of the run and start its diagnosis. */
+static int launch(int argc, char **argv, int ci, syn_case_t *c, FILE **f)
+{
+    int idx = argc > 3 ? atoi(argv[3 + ci]) : ci;
+    char path[1024], cmd[2300];
+    syn_case_make(c, idx);
+    snprintf(path, sizeof path, "%s/case_%02d.csv", argv[2], idx);
+    if (syn_case_write(c, path)) { fprintf(stderr, "prove: cannot write %s\n", path); return -1; }
+    snprintf(cmd, sizeof cmd, "%s diagnose %s --mass %.3f --v0 %.4f --json", argv[1], path, c->truth.mass_kg,
+             c->truth.v0_ms * 3.6);
+    *f = popen(cmd, "r");
+    return *f ? 0 : -1;
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 3) { fprintf(stderr, "usage: prove CRASHSIM WORKDIR [CASE ...]\n"); return 2; }
@@ -72,19 +86,17 @@ int main(int argc, char **argv)
     int perr_n[SYN_EFFECTS] = {0};
     printf("%-3s %-23s %-8s %6s  %-23s %-5s %8s %6s  %-13s  %s\n", "#", "truth", "tier", "str%", "finding", "compl",
            "dBICtrue", "win", "rmse a (g)", "parameter errors");
+    /* two diagnoses at a time (the machine has two cores): case ci+1 runs
+     * while case ci is read */
+    syn_case_t c, next;
+    FILE *f = NULL, *f_next = NULL;
+    if (launch(argc, argv, 0, &c, &f)) return 2;
     for (int ci = 0; ci < ncase; ci++) {
-        int idx = argc > 3 ? atoi(argv[3 + ci]) : ci;
-        syn_case_t c;
-        syn_case_make(&c, idx);
-        char path[1024], cmd[2300];
-        snprintf(path, sizeof path, "%s/case_%02d.csv", argv[2], idx);
-        if (syn_case_write(&c, path)) { fprintf(stderr, "prove: cannot write %s\n", path); return 2; }
-        snprintf(cmd, sizeof cmd, "%s diagnose %s --mass %.3f --v0 %.4f --json", argv[1], path, c.truth.mass_kg,
-                 c.truth.v0_ms * 3.6);
-        FILE *f = popen(cmd, "r");
+        if (ci + 1 < ncase && launch(argc, argv, ci + 1, &next, &f_next)) return 2;
+        int idx = c.index;
         char *js = f ? slurp(f) : NULL;
         int rc = f ? pclose(f) : -1;
-        if (!js || rc != 0) { fprintf(stderr, "prove: '%s' failed (%d)\n", cmd, rc); free(js); return 2; }
+        if (!js || rc != 0) { fprintf(stderr, "prove: case %d: diagnose failed (%d)\n", idx, rc); free(js); return 2; }
 
         char fnd[64];
         str_after(js, "finding", fnd, sizeof fnd);
@@ -145,14 +157,17 @@ int main(int argc, char **argv)
                100 * c.strength, fnd, complete ? "yes" : "no", dtrue, won, wn, rms, perr);
         fflush(stdout);
         free(js);
+        c = next;
+        f = f_next;
+        f_next = NULL;
     }
 
     printf("\nconfusion matrix (rows truth, columns finding)\n%-23s", "");
-    for (int f = 0; f < NF; f++) printf(" %5.5s", f < SYN_EFFECTS ? syn_effect_id(f) : "unexp");
+    for (int j = 0; j < NF; j++) printf(" %5.5s", j < SYN_EFFECTS ? syn_effect_id(j) : "unexp");
     printf("\n");
     for (int t = 0; t < SYN_EFFECTS; t++) {
         printf("%-23s", syn_effect_id(t));
-        for (int f = 0; f < NF; f++) printf(" %5d", conf[t][f]);
+        for (int j = 0; j < NF; j++) printf(" %5d", conf[t][j]);
         printf("\n");
     }
     printf("\nparameter recovery (mean relative error over correct findings)\n");

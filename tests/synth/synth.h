@@ -11,7 +11,7 @@
  * 10-20 ms of pre-impact record; one effect (or none) whose contribution
  * max|a_effect - a_base| is a target share of the pulse peak (below 20%);
  * then what a lab logger adds: a constant bias, white noise, structural
- * ringing (two modes at 150-900 Hz excited by the pulse's jerk), clipping at
+ * ringing (two sensor-mount modes at 150-900 Hz driven by the pulse), clipping at
  * the channel range and 16-bit quantisation over it.
  */
 #ifndef SYNTH_H

@@ -202,18 +202,23 @@ void syn_case_make(syn_case_t *c, int index)
     free(base); free(acc); free(base_s); free(tmp);
 }
 
-/* One structural mode driven by the pulse's jerk, integrated at 20 sub-steps
- * per sample (semi-implicit Euler; stable well past 900 Hz at 10 kHz). */
+/* Structural ringing: the sensor sits on a lightly damped local mode
+ * (mount, floor panel) that the body's acceleration a(t) drives at its
+ * base. Relative motion y'' + 2 zeta w y' + w^2 y = -a; the ringing the
+ * sensor adds is y'' (its low-frequency part, -a''/w^2, is negligible, so the
+ * ringing carries no slow, physics-like distortion). Semi-implicit Euler at
+ * 20 sub-steps per sample (stable well past 900 Hz at 10 kHz). */
 static void ring_mode(const double *a, size_t n, double fs, double f_hz, double zeta, double *out)
 {
     double w = 2 * M_PI * f_hz, h = 1.0 / (fs * 20), y = 0, yd = 0;
     for (size_t i = 0; i < n; i++) {
-        double jerk = i ? (a[i] - a[i - 1]) * fs : 0;
+        double ydd = 0;
         for (int j = 0; j < 20; j++) {
-            yd += h * (w * jerk - 2 * zeta * w * yd - w * w * y);
+            ydd = -a[i] - 2 * zeta * w * yd - w * w * y;
+            yd += h * ydd;
             y += h * yd;
         }
-        out[i] = y;
+        out[i] = ydd;
     }
 }
 

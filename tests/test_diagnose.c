@@ -1,0 +1,69 @@
+/* test_diagnose - the diagnosis's statistics and windows against
+ * hand-derived values and closed forms (host_sim/diagnose.h). */
+#include <math.h>
+#include <string.h>
+#include "check.h"
+#include "diagnose.h"
+#include "ext.h"
+
+extern const model_kind_t model_pwlpm;
+
+int main(void)
+{
+    /* N_eff of a w-point moving average: sum h^2 / (sum h)^2 = 1/w */
+    double box[5] = {0.2, 0.2, 0.2, 0.2, 0.2};
+    CHECK_NEAR(diag_neff_ratio(box, 5), 0.2, 1e-12, "N_eff ratio of a 5-point boxcar");
+
+    /* Phaseless CFC 60 = |H|^2 of a 2-pole Butterworth with f0 = 2.0775*60 Hz:
+     * noise bandwidth f0 * int_0^inf du / (1 + u^4)^2 = f0 * 3 pi / (8 sqrt 2),
+     * so N_eff / N = 2 * f0 * 0.83304 / fs (bilinear warping negligible). */
+    double f0 = 2.0775 * 60, enbw = f0 * 3 * M_PI / (8 * sqrt(2.0));
+    CHECK_REL(diag_neff_ratio_cfc(10000, 60), 2 * enbw / 10000, 0.01, "N_eff ratio, CFC 60 at 10 kHz");
+    CHECK_REL(diag_neff_ratio_cfc(20000, 60), 2 * enbw / 20000, 0.01, "N_eff ratio, CFC 60 at 20 kHz");
+
+    /* BIC on N_eff, by hand: 10 ln(2/100) + 3 ln 10 */
+    CHECK_NEAR(diag_ic(2, 100, 10, 3), 10 * log(0.02) + 3 * log(10.0), 1e-12, "BIC on N_eff");
+    CHECK(diag_ic(1, 100, 30, 14) - diag_ic(1, 100, 30, 12) > 0, "extra parameters cost at equal SSR");
+
+    /* rms above 40 Hz of 3 + 0.5 sin(2 pi 500 t): the sine's rms 0.5/sqrt 2 */
+    enum { N = 4000 };
+    static double x[N], ra[N], zero[N];
+    for (int i = 0; i < N; i++) x[i] = 3 + 0.5 * sin(2 * M_PI * 500 * i / 10000.0);
+    CHECK_REL(diag_rms_above(x, N, 10000, 40), 0.5 / sqrt(2.0), 0.03, "rms above 40 Hz of a 500 Hz sine");
+    CHECK_NEAR(diag_std(box, 5), 0, 1e-15, "std of a constant");
+
+    /* phases: t_mc = 70 ms (+-10.5 ms "around"), separation at 120 ms */
+    CHECK(diag_phase_at(0.030, 0.07, 0.12) == PH_LOADING, "30 ms is loading");
+    CHECK(diag_phase_at(0.065, 0.07, 0.12) == PH_MAX_CRUSH, "65 ms is around maximum crush");
+    CHECK(diag_phase_at(0.100, 0.07, 0.12) == PH_UNLOADING, "100 ms is unloading");
+    CHECK(diag_phase_at(0.130, 0.07, 0.12) == PH_SEPARATED, "130 ms is after separation");
+
+    /* a 0.5 g step residual over 80-100 ms against 0.1 g noise: one window,
+     * 80-100 ms within the 2.5 ms half-width of the smoothing, unloading,
+     * in acceleration (velocity and crush residuals zero) */
+    for (int i = 0; i < N; i++) ra[i] = (i >= 800 && i < 1000) ? 0.5 : 0;
+    double scale[3] = {20, 15, 0.6};
+    diag_window_t w[4];
+    int nw = diag_windows(ra, zero, zero, N, 1e-4, 0.1, 0.07, 0.12, scale, w, 4);
+    CHECK(nw == 1, "one window, got %d", nw);
+    if (nw >= 1) {
+        CHECK_NEAR(w[0].t_start_s, 0.080, 0.003, "window start");
+        CHECK_NEAR(w[0].t_end_s, 0.100, 0.003, "window end");
+        CHECK(w[0].phase == PH_UNLOADING, "window phase %d", w[0].phase);
+        CHECK(w[0].quantity == Q_ACCEL, "window quantity %d", w[0].quantity);
+    }
+    /* the same residual below the threshold (0.5 g < 2.5 * 0.25 g): no window */
+    CHECK(diag_windows(ra, zero, zero, N, 1e-4, 0.25, 0.07, 0.12, scale, w, 4) == 0, "no window under the noise");
+
+    /* every extension starts with the pwlpm's own parameter table */
+    for (int i = 0; ext_at(i); i++) {
+        const model_kind_t *k = ext_at(i)->kind;
+        CHECK(k->n_params > EXT_N_BASE && model_pwlpm.n_params == EXT_N_BASE, "%s: parameter count", k->name);
+        for (int j = 0; j < EXT_N_BASE && j < model_pwlpm.n_params; j++)
+            CHECK(!strcmp(k->params[j].name, model_pwlpm.params[j].name) &&
+                      k->params[j].lo == model_pwlpm.params[j].lo && k->params[j].hi == model_pwlpm.params[j].hi &&
+                      k->params[j].flags == model_pwlpm.params[j].flags,
+                  "%s: parameter %d matches pwlpm's %s", k->name, j, model_pwlpm.params[j].name);
+    }
+    return check_done("test_diagnose");
+}

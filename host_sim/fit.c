@@ -237,11 +237,12 @@ static int collect_seeds(ctx_t *c, double *zs, int max)
     int ns = 0, np = c->k->n_params;
     if (o->use_start && ns < max) to_coords(c, o->model.p, zs + (size_t)ns++ * c->nf);
     for (int s = 0; s < o->n_seeds && ns < max; s++) to_coords(c, o->seeds + (size_t)s * np, zs + (size_t)ns++ * c->nf);
-    if (c->n_ch == 1 && ns < max && (o->method == FIT_DEFAULT || o->eq_seeds)) {
+    if (ns < max && (o->method == FIT_DEFAULT || o->eq_seeds)) {
         model_t m = {c->k, {0}};
         memcpy(m.p, c->p, sizeof m.p);
         double *full = malloc(sizeof(double) * (size_t)MAX_SEEDS * np);
-        int ne = fit_seed_pwl(&m, o->ch[0], full, MAX_SEEDS);
+        int ne = c->n_ch == 1 ? fit_seed_pwl(&m, o->ch[0], full, MAX_SEEDS)
+                               : fit_seed_occupant(&m, o->ch[0], o->ch[1], full, MAX_SEEDS);
         for (int s = 0; s < ne && ns < max; s++) to_coords(c, full + (size_t)s * np, zs + (size_t)ns++ * c->nf);
         free(full);
     }

@@ -10,7 +10,6 @@
  * crush happens fast, and up to just below the top. */
 static const double grid[] = {0.02, 0.05, 0.09, 0.14, 0.2, 0.27, 0.35, 0.44, 0.54, 0.64, 0.74, 0.83, 0.9, 0.95, 0.985};
 #define NG ((int)(sizeof grid / sizeof grid[0]))
-#define NPAIR (NG * (NG - 1) / 2)
 
 enum { K1, K2, K3, K4, X1, X2, CM, C1, C2, C3, C4, V1, V2, VCAL, MASS, EXTRAP, NKEY };
 static const char *const key[NKEY] = {"k1", "k2", "k3", "k4", "x1_m", "x2_m", "cm_m", "c1", "c2",
@@ -50,6 +49,13 @@ typedef struct {
     int xp, vp;
 } cand_t;
 
+/* A start for one piecewise element: knot values and breakpoints. */
+typedef struct {
+    double cost;
+    double sol[8];          /* k1..k4, c1..c4 */
+    double b[4];            /* deflection breakpoints 1, 2; rate breakpoints 1, 2 */
+} block_t;
+
 static int by_cost(const void *a, const void *b)
 {
     const cand_t *p = a, *q = b;
@@ -57,56 +63,32 @@ static int by_cost(const void *a, const void *b)
     return p->xp != q->xp ? p->xp - q->xp : p->vp - q->vp; /* a total order: same on every libc */
 }
 
-int fit_seed_pwl(const model_t *m, const pulse_t *p, double *seeds, int max_seeds)
+/* Equation-error fits of one element f = k(u) u + c(w) w over nr rows, for
+ * every pair of breakpoints from shares g[0..ng) of the top knots utop and
+ * wtop. Writes the best (at most two per breakpoint pair of either curve)
+ * into out, best first; returns how many. */
+static int block_seeds(const double *u, const double *w, const double *f, int nr, double utop, double wtop,
+                       int extrap, const double *g, int ng, block_t *out, int max)
 {
-    const model_kind_t *k = m->kind;
-    int ix[NKEY];
-    for (int i = 0; i < NKEY; i++) {
-        ix[i] = model_param_index(k, key[i]);
-        if (ix[i] < 0 && i != EXTRAP) return 0;
-    }
-    double cm = m->p[ix[CM]], vcal = m->p[ix[VCAL]] / 3.6, mass = m->p[ix[MASS]];
-    int extrap = 0;
-    if (ix[EXTRAP] >= 0) {
-        int v0i = model_param_index(k, "v0_kmh");
-        extrap = model_extrapolate_flag(m->p[ix[EXTRAP]], v0i >= 0 ? m->p[v0i] : vcal * 3.6, vcal * 3.6);
-        extrap = extrap > 0;
-    }
-    if (max_seeds < 1 || !(cm > 0) || !(vcal > 0) || !(mass > 0)) return 0;
-
-    /* Contact rows: from first crush to the end of the pulse. */
-    size_t iend = (size_t)floor(p->t_sep_s / p->dt_s + 1e-9);
-    if (iend >= p->n) iend = p->n - 1;
-    int nr = 0;
-    double *xs = malloc(sizeof(double) * p->n), *vs = malloc(sizeof(double) * p->n);
-    double *f = malloc(sizeof(double) * p->n);
-    for (size_t i = 1; i <= iend; i++)
-        if (p->x_m[i] > 0) {
-            xs[nr] = p->x_m[i];
-            vs[nr] = p->v_ms[i];
-            f[nr] = -mass * p->a_ms2[i];
-            nr++;
-        }
-    if (nr < 16) { free(xs); free(vs); free(f); return 0; }
+    int npair = ng * (ng - 1) / 2;
+    int *pa = malloc(sizeof(int) * (size_t)npair), *pb = malloc(sizeof(int) * (size_t)npair), np = 0;
+    for (int a = 0; a < ng; a++)
+        for (int b = a + 1; b < ng; b++) { pa[np] = a; pb[np] = b; np++; }
     double ff = 0;
     for (int i = 0; i < nr; i++) ff += f[i] * f[i];
-
-    double *Vb = malloc(sizeof(double) * (size_t)NPAIR * nr * 4), *Xb = malloc(sizeof(double) * (size_t)nr * 4);
-    double Gvv[NPAIR][16], hv[NPAIR][4];
-    int pa[NPAIR], pb[NPAIR], np = 0;
-    for (int a = 0; a < NG; a++)
-        for (int b = a + 1; b < NG; b++) { pa[np] = a; pb[np] = b; np++; }
+    double *Vb = malloc(sizeof(double) * (size_t)np * nr * 4), *Xb = malloc(sizeof(double) * (size_t)nr * 4);
+    double (*Gvv)[16] = malloc(sizeof(double[16]) * (size_t)np), (*hv)[4] = malloc(sizeof(double[4]) * (size_t)np);
+    cand_t *all = malloc(sizeof(cand_t) * (size_t)np * np);
     for (int q = 0; q < np; q++) {
         double *V = Vb + (size_t)q * nr * 4;
-        basis(V, vs, nr, grid[pa[q]] * vcal, grid[pb[q]] * vcal, vcal, extrap);
+        basis(V, w, nr, g[pa[q]] * wtop, g[pb[q]] * wtop, wtop, extrap);
         cross(Gvv[q], V, V, nr);
         dot(hv[q], V, f, nr);
     }
-    cand_t *all = malloc(sizeof(cand_t) * (size_t)np * np);
     int nall = 0;
     for (int xq = 0; xq < np; xq++) {
         double Gxx[16], hx[4];
-        basis(Xb, xs, nr, grid[pa[xq]] * cm, grid[pb[xq]] * cm, cm, extrap);
+        basis(Xb, u, nr, g[pa[xq]] * utop, g[pb[xq]] * utop, utop, extrap);
         cross(Gxx, Xb, Xb, nr);
         dot(hx, Xb, f, nr);
         for (int vq = 0; vq < np; vq++) {
@@ -138,29 +120,158 @@ int fit_seed_pwl(const model_t *m, const pulse_t *p, double *seeds, int max_seed
     /* The best, but at most two per breakpoint pair of either curve: the
      * neighbours of one grid point are nearly the same start. */
     qsort(all, (size_t)nall, sizeof *all, by_cost);
-    cand_t *best = malloc(sizeof(cand_t) * (size_t)max_seeds);
-    int nbest = 0, used_x[NPAIR] = {0}, used_v[NPAIR] = {0};
-    for (int i = 0; i < nall && nbest < max_seeds; i++) {
+    int nout = 0, *used_x = calloc((size_t)np, sizeof(int)), *used_v = calloc((size_t)np, sizeof(int));
+    for (int i = 0; i < nall && nout < max; i++) {
         if (used_x[all[i].xp] >= 2 || used_v[all[i].vp] >= 2) continue;
         used_x[all[i].xp]++;
         used_v[all[i].vp]++;
-        best[nbest++] = all[i];
+        block_t *o = &out[nout++];
+        o->cost = all[i].cost;
+        memcpy(o->sol, all[i].sol, sizeof o->sol);
+        o->b[0] = g[pa[all[i].xp]] * utop;
+        o->b[1] = g[pb[all[i].xp]] * utop;
+        o->b[2] = g[pa[all[i].vp]] * wtop;
+        o->b[3] = g[pb[all[i].vp]] * wtop;
     }
-    free(all);
-    for (int s = 0; s < nbest; s++) {
+    free(pa); free(pb); free(Vb); free(Xb); free(Gvv); free(hv); free(all); free(used_x); free(used_v);
+    return nout;
+}
+
+static double clampp(const model_kind_t *k, int i, double v)
+{
+    const model_param_t *mp = &k->params[i];
+    return v < mp->lo ? mp->lo : v > mp->hi ? mp->hi : v;
+}
+
+/* Write block b into q at the parameter indices of one element's keys. */
+static void put_block(const model_kind_t *k, double *q, const int *ix, const block_t *b)
+{
+    static const int kv[8] = {K1, K2, K3, K4, C1, C2, C3, C4};
+    for (int j = 0; j < 8; j++) q[ix[kv[j]]] = clampp(k, ix[kv[j]], b->sol[j]);
+    q[ix[X1]] = b->b[0];
+    q[ix[X2]] = b->b[1];
+    q[ix[V1]] = b->b[2];
+    q[ix[V2]] = b->b[3];
+}
+
+/* Indices of the vehicle block's keys; -1 when the kind lacks one. */
+static int find_keys(const model_kind_t *k, int *ix)
+{
+    for (int i = 0; i < NKEY; i++) {
+        ix[i] = model_param_index(k, key[i]);
+        if (ix[i] < 0 && i != EXTRAP) return -1;
+    }
+    return 0;
+}
+
+static int extrap_of(const model_t *m, const int *ix)
+{
+    if (ix[EXTRAP] < 0) return 0;
+    int v0i = model_param_index(m->kind, "v0_kmh");
+    double vcal = m->p[ix[VCAL]];
+    return model_extrapolate_flag(m->p[ix[EXTRAP]], v0i >= 0 ? m->p[v0i] : vcal, vcal) > 0;
+}
+
+int fit_seed_pwl(const model_t *m, const pulse_t *p, double *seeds, int max_seeds)
+{
+    const model_kind_t *k = m->kind;
+    int ix[NKEY];
+    if (find_keys(k, ix) || max_seeds < 1) return 0;
+    double cm = m->p[ix[CM]], vcal = m->p[ix[VCAL]] / 3.6, mass = m->p[ix[MASS]];
+    if (!(cm > 0) || !(vcal > 0) || !(mass > 0)) return 0;
+    /* Contact rows: from first crush to the end of the pulse. */
+    size_t iend = (size_t)floor(p->t_sep_s / p->dt_s + 1e-9);
+    if (iend >= p->n) iend = p->n - 1;
+    int nr = 0;
+    double *xs = malloc(sizeof(double) * p->n * 3), *vs = xs + p->n, *f = vs + p->n;
+    for (size_t i = 1; i <= iend; i++)
+        if (p->x_m[i] > 0) {
+            xs[nr] = p->x_m[i];
+            vs[nr] = p->v_ms[i];
+            f[nr] = -mass * p->a_ms2[i];
+            nr++;
+        }
+    int ns = 0;
+    if (nr >= 16) {
+        block_t *b = malloc(sizeof(block_t) * (size_t)max_seeds);
+        ns = block_seeds(xs, vs, f, nr, cm, vcal, extrap_of(m, ix), grid, NG, b, max_seeds);
+        for (int s = 0; s < ns; s++) {
+            double *q = seeds + (size_t)s * k->n_params;
+            memcpy(q, m->p, sizeof(double) * (size_t)k->n_params);
+            put_block(k, q, ix, &b[s]);
+        }
+        free(b);
+    }
+    free(xs);
+    return ns;
+}
+
+int fit_seed_occupant(const model_t *m, const pulse_t *veh, const pulse_t *occ, double *seeds, int max_seeds)
+{
+    static const char *const rkey[NKEY] = {"rk1", "rk2", "rk3", "rk4", "rx1_m", "rx2_m", "rcm_m", "rc1", "rc2",
+                                           "rc3", "rc4", "rv1_ms", "rv2_ms", "rvmax_ms", "occupant_kg", "slack_m"};
+    static const double slack_grid[] = {0, 0.01, 0.02, 0.04, 0.06, 0.09, 0.12, 0.16, 0.2};
+    static const double rgrid[] = {0.05, 0.15, 0.3, 0.45, 0.6, 0.75, 0.88, 0.97};
+    const model_kind_t *k = m->kind;
+    int ix[NKEY], rx[NKEY];
+    if (find_keys(k, ix) || max_seeds < 1) return 0;
+    for (int i = 0; i < NKEY; i++)
+        if ((rx[i] = model_param_index(k, rkey[i])) < 0) return 0;
+    double cm = m->p[ix[CM]], vcal = m->p[ix[VCAL]] / 3.6, mv = m->p[ix[MASS]], mo = m->p[rx[MASS]];
+    if (!(cm > 0) || !(vcal > 0) || !(mv > 0) || !(mo > 0) || veh->dt_s != occ->dt_s) return 0;
+    size_t n = veh->n < occ->n ? veh->n : occ->n;
+    size_t iend = (size_t)floor(veh->t_sep_s / veh->dt_s + 1e-9);
+    if (iend >= n) iend = n - 1;
+    int extrap = extrap_of(m, ix);
+    double *u = malloc(sizeof(double) * n * 3), *w = u + n, *f = w + n;
+    /* The structure carries both bodies: F = -(m_v a_v + m_o a_o). */
+    int nr = 0;
+    for (size_t i = 1; i <= iend; i++)
+        if (veh->x_m[i] > 0) {
+            u[nr] = veh->x_m[i];
+            w[nr] = veh->v_ms[i];
+            f[nr] = -(mv * veh->a_ms2[i] + mo * occ->a_ms2[i]);
+            nr++;
+        }
+    block_t *sb = malloc(sizeof(block_t) * (size_t)max_seeds), rb = {INFINITY, {0}, {0}}, best_r = rb;
+    int ns = nr >= 16 ? block_seeds(u, w, f, nr, cm, vcal, extrap, grid, NG, sb, max_seeds) : 0;
+    /* The restraint holds the occupant back once the slack is taken up:
+     * -m_o a_o = k(d) d + c(d') d', d = x_o - x_v - slack. */
+    double best_slack = 0, best_top[2] = {0, 0};
+    for (size_t s = 0; s < sizeof slack_grid / sizeof slack_grid[0] && ns > 0; s++) {
+        int nq = 0;
+        double dmax = 0, rmax = 0;
+        for (size_t i = 1; i < n; i++) {
+            double d = occ->x_m[i] - veh->x_m[i] - slack_grid[s];
+            if (!(d > 0)) continue;
+            u[nq] = d;
+            w[nq] = occ->v_ms[i] - veh->v_ms[i];
+            f[nq] = -mo * occ->a_ms2[i];
+            dmax = fmax(dmax, d);
+            rmax = fmax(rmax, w[nq]);
+            nq++;
+        }
+        if (nq < 16 || !(rmax > 0)) continue;
+        dmax *= 1.02, rmax *= 1.02; /* top knots just beyond what the record reaches */
+        if (block_seeds(u, w, f, nq, dmax, rmax, extrap, rgrid, (int)(sizeof rgrid / sizeof rgrid[0]), &rb, 1) == 1 &&
+            rb.cost < best_r.cost) {
+            best_r = rb;
+            best_slack = slack_grid[s];
+            best_top[0] = dmax;
+            best_top[1] = rmax;
+        }
+    }
+    if (!isfinite(best_r.cost)) ns = 0;
+    for (int s = 0; s < ns; s++) {
         double *q = seeds + (size_t)s * k->n_params;
         memcpy(q, m->p, sizeof(double) * (size_t)k->n_params);
-        static const int kv[8] = {K1, K2, K3, K4, C1, C2, C3, C4};
-        for (int j = 0; j < 8; j++) {
-            const model_param_t *mp = &k->params[ix[kv[j]]];
-            double v = best[s].sol[j];
-            q[ix[kv[j]]] = v < mp->lo ? mp->lo : v > mp->hi ? mp->hi : v;
-        }
-        q[ix[X1]] = grid[pa[best[s].xp]] * cm;
-        q[ix[X2]] = grid[pb[best[s].xp]] * cm;
-        q[ix[V1]] = grid[pa[best[s].vp]] * vcal;
-        q[ix[V2]] = grid[pb[best[s].vp]] * vcal;
+        put_block(k, q, ix, &sb[s]);
+        put_block(k, q, rx, &best_r);
+        q[rx[CM]] = clampp(k, rx[CM], best_top[0]);
+        q[rx[VCAL]] = clampp(k, rx[VCAL], best_top[1]);
+        q[rx[EXTRAP]] = clampp(k, rx[EXTRAP], best_slack); /* EXTRAP's slot holds slack_m here */
     }
-    free(xs); free(vs); free(f); free(Vb); free(Xb); free(best);
-    return nbest;
+    free(u);
+    free(sb);
+    return ns;
 }

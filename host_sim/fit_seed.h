@@ -26,4 +26,14 @@
  * kinds or when the pulse has no contact phase). */
 int fit_seed_pwl(const model_t *m, const pulse_t *p, double *seeds, int max_seeds);
 
+/* The same for the vehicle-occupant kind (mass_kg, occupant_kg, the vehicle
+ * block above, slack_m and the restraint block rk1..rk4, rx1_m, rx2_m,
+ * rcm_m, rc1..rc4, rv1_ms, rv2_ms, rvmax_ms) from the vehicle and occupant
+ * channels: the structure carries both bodies, F = -(m_v a_v + m_o a_o)
+ * over the vehicle's x, v; the restraint holds the occupant,
+ * -m_o a_o = k(d) d + c(d') d' with d = x_o - x_v - slack, over a grid of
+ * slacks (its top knots just beyond the largest d and d' the record
+ * reaches). Returns the number of vectors written, 0 for other kinds. */
+int fit_seed_occupant(const model_t *m, const pulse_t *veh, const pulse_t *occ, double *seeds, int max_seeds);
+
 #endif

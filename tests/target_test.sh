@@ -13,7 +13,9 @@
 #     predicted crush within REL = 1e-4 relative. Why 1e-4: float carries
 #     6e-8 relative; the causal CFC 180 cascade (poles near 0.93 at 10 kHz)
 #     amplifies its rounding about tenfold and the trapezoid integrals add up
-#     ~10^3 rounded terms, a worst case of ~5e-5 (measured: ~1e-6).
+#     ~10^3 rounded terms, a worst case of ~5e-5 (measured: <= 2e-6; 2e-5
+#     for the crush of a pulse that does not stop the car, where the crush
+#     grows until the event closes).
 # Then the image's own guarantees: exit status says whether the run completed
 # (missing tape, fault, timeout), paced run without overrun, no heap (a
 # probe that calls malloc must not link), the stack check, the worst tick
@@ -69,7 +71,7 @@ case_run() {
         rel_ok "$(field $k "$W/$name.t")" "$(field $k "$W/$name.d")" $REL && pass ||
             flunk "$name: $k float $(field $k "$W/$name.t") vs double $(field $k "$W/$name.d") beyond $REL"
     done
-    echo "  $name: trigger $(field trigger_time_s "$W/$name.t") s, ASI $(field asi "$W/$name.t") ($(field asi_class "$W/$name.t")), dv $(field delta_v_kmh "$W/$name.t") km/h, crush $(field max_crush_m "$W/$name.t") m; $(tail -1 "$W/$name.err")"
+    echo "  $name: trigger $(field trigger_time_s "$W/$name.t") s, ASI $(field asi "$W/$name.t") ($(field asi_class "$W/$name.t")), dv $(field delta_v_kmh "$W/$name.t") km/h, crush $(field max_crush_m "$W/$name.t") m; $(grep "^target:" "$W/$name.err")"
 }
 
 # predictions of a JSON report, one per line: at_s max_crush_m t_max_crush_s asi
@@ -79,8 +81,8 @@ N=tests/data/nhtsa-10146/v10146.EV5
 $T/pulse halfsine "$W/half.csv" 25 0.080 && $T/pulse three "$W/three.csv" &&
     $T/pulse model tests/target/synth.model 56 "$W/model.csv" >"$W/truth" && pass || flunk "pulse generator"
 case_run nhtsa $N
-case_run half "$W/half.csv" --v0 50
-case_run three "$W/three.csv" --v0 50
+case_run half "$W/half.csv" --v0 40
+case_run three "$W/three.csv" --v0 40
 [ "$(field axes "$W/three.t")" = 3 ] && pass || flunk "three-axis case ran with $(field axes "$W/three.t") axes"
 case_run model "$W/model.csv" --v0 56 --model tests/target/synth.model
 case_run nhtsa_f1 $N --model tests/target/f1.model
@@ -154,7 +156,7 @@ TIMEOUT=20 sh tests/target/run.sh "$W/nhtsa.tape" --paced >"$W/paced.t" 2>"$W/pa
 # longer (worst tick in timer counts, 40 instructions each, +-1 count)
 awk 'NR == 1 { print; next } NR == 2 { split($0, a, ","); t0 = a[1]; for (i = 50000; i > 0; i--) printf "%.6f,0\n", t0 - i / 10000 } { print }' \
     "$W/half.csv" >"$W/long.csv"
-$T/mktape "$W/long.csv" "$W/long.tape" --v0 50 && sh tests/target/run.sh "$W/long.tape" >"$W/long.t" 2>"$W/long.err" && pass ||
+$T/mktape "$W/long.csv" "$W/long.tape" --v0 40 && sh tests/target/run.sh "$W/long.tape" >"$W/long.t" 2>"$W/long.err" && pass ||
     flunk "long record run"
 ws=$(sed -n 's/.* worst \([0-9]*\) .*/\1/p' "$W/half.err"); wl=$(sed -n 's/.* worst \([0-9]*\) .*/\1/p' "$W/long.err")
 [ -n "$ws" ] && [ -n "$wl" ] && [ $((wl - ws)) -le 1 ] && pass ||

@@ -13,7 +13,7 @@
 # closes the event, the report ticks. Cross-check and profile: a TCG plugin
 # (tests/target/insn_plugin.c) counts every executed instruction per
 # function. Input: the 3-axis synthetic crash (tests/target/pulse.c three,
-# 10 kHz, 0.42 s, one event), and the same with the prediction on (Table F.1
+# 10 kHz, 0.42 s, one event at 40 km/h), and the same with the prediction on (Table F.1
 # model). The host figure for the same 3-axis step is tests/bench/core.sh's
 # (callgrind), run here. CPU share assumes one instruction per cycle at
 # 72 MHz (the M4 issues most integer and single-precision FPU instructions
@@ -27,8 +27,8 @@ command -v qemu-system-arm >/dev/null || { echo "target.sh: qemu-system-arm not 
 W=$(mktemp -d); trap 'rm -rf "$W"' EXIT
 
 $T/pulse three "$W/three.csv"
-$T/mktape "$W/three.csv" "$W/three.tape" --v0 50
-$T/mktape "$W/three.csv" "$W/three_p.tape" --v0 50 --model tests/target/f1.model
+$T/mktape "$W/three.csv" "$W/three.tape" --v0 40
+$T/mktape "$W/three.csv" "$W/three_p.tape" --v0 40 --model tests/target/f1.model
 $T/mktape tests/data/nhtsa-10146/v10146.EV5 "$W/nhtsa.tape"
 
 # run NAME TAPE: timer figures -> "ticks avg worst worst_at" (instructions)
@@ -45,7 +45,7 @@ sh tests/target/run.sh "$W/three.tape" --paced >/dev/null 2>"$W/paced.err"
 over=$(sed -n 's/.* overruns \([0-9]*\) .*/\1/p' "$W/paced.err")
 
 echo "target: Cortex-M4F image (arm-none-eabi-gcc -O2, hard float, -ffp-contract=off) on qemu-system-arm mps2-an386 -icount shift=0"
-echo "  3-axis pipeline at 10 kHz, $n3 samples, one crash (50 km/h):"
+echo "  3-axis pipeline at 10 kHz, $n3 samples, one crash (40 km/h: stops and rebounds):"
 echo "    instructions per sample (average, timer 0):   $avg3"
 echo "    worst single tick:                            $worst3 (sample $at3, +-40)"
 echo "    with prediction (Table F.1 model): average    $avgp, worst tick $worstp (sample $atp)"

@@ -175,6 +175,24 @@ grep "stack:" "$W/size.log" | sed 's/^/  /'
 [ "$(find $T/firmware $T/hal -name '*.su' | wc -l)" -ge 5 ] && pass || flunk "no -fstack-usage files"
 arm-none-eabi-objdump -d $T/firmware.elf | awk -f tests/target/stack_check.awk -v budget=64 -v roots=Reset_Handler \
     $(find $T/firmware $T/hal -name '*.su') - >/dev/null 2>&1 && flunk "stack check accepts a 64-byte budget" || pass
+# the checker itself on a hand-made disassembly: a (push 2 regs + sub 8 = 16)
+# calls b and c; b (push 2 + vpush d8 = 16) calls c; c (push 5 = 20).
+# Worst from a: 16 + 16 + 20 = 52. A .su frame of 64 for c gives 96; a call
+# back from c to a (recursion) or a blx through a register makes it fail.
+mkdis() {
+    printf '00000100 <a>:\n     100:\tb580      \tpush\t{r7, lr}\n     102:\tb082      \tsub\tsp, #8\n'
+    printf '     104:\tf000 f804 \tbl\t10c <b>\n     108:\tf000 f808 \tbl\t11c <c>\n\n'
+    printf '0000010c <b>:\n     10c:\tb510      \tpush\t{r4, lr}\n     10e:\ted2d 8b02 \tvpush\t{d8}\n'
+    printf '     112:\tf000 f803 \tbl\t11c <c>\n\n'
+    printf '0000011c <c>:\n     11c:\tb5f0      \tpush\t{r4, r5, r6, r7, lr}\n%b     11e:\t4770      \tbx\tlr\n' "$1"
+}
+sc() { awk -f tests/target/stack_check.awk -v budget=100 -v roots=a "$@"; }
+mkdis "" | sc - | grep -q "^stack: worst 52 of budget 100 bytes" && pass || flunk "stack check on the hand-made graph: $(mkdis "" | sc - | tail -1)"
+printf 'x.c:1:1:c\t64\tstatic\n' >"$W/c.su"
+mkdis "" | sc "$W/c.su" - | grep -q "^stack: worst 96 " && pass || flunk "stack check: .su frame not used"
+mkdis "" | sc "$W/c.su" - >/dev/null && pass || flunk "stack check: 96 of 100 must pass"
+mkdis "     11d:\tf7ff ffef \tbl\t100 <a>\n" | sc - >/dev/null 2>&1 && flunk "stack check accepts recursion" || pass
+mkdis "     11d:\t4798      \tblx\tr3\n" | sc - >/dev/null 2>&1 && flunk "stack check accepts an indirect call" || pass
 used=$(sed -n 's/.* stack \([0-9]*\) of.*/\1/p' "$W/nhtsa_f1.err")
 worst=$(sed -n 's/^stack: worst \([0-9]*\) .*/\1/p' "$W/size.log")
 [ -n "$used" ] && [ -n "$worst" ] && [ "$used" -le "$worst" ] && pass ||

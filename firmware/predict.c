@@ -36,6 +36,13 @@ int predict_init(predict_t *p, const lpm_model_t *m, cs_real v0_ms, double fs_hz
     p->grid_dt = (cs_real)(g / fs_hz);
     p->win = (uint32_t)w;
     p->asi_k = (cs_real)(1.0 / (w * g / fs_hz)) / ASI_LIMIT_X_MS2;
+    p->h = p->grid_dt / (cs_real)PREDICT_SUBSTEPS;
+    /* work per tick: PREDICT_WORK element-steps, but never slower than the
+     * logger records grid points (see advance) */
+    p->spt = PREDICT_WORK / (m->n_elem ? m->n_elem : 1u);
+    uint32_t need = (PREDICT_SUBSTEPS + p->grid_n - 1) / p->grid_n;
+    if (p->spt < need) p->spt = need;
+    if (p->spt < 1) p->spt = 1;
     return 0;
 }
 
@@ -84,6 +91,7 @@ static void start(predict_t *p, const kin_result_t *r, uint32_t k, cs_real asi_s
     }
     lpm_eval(&p->s, m);
     p->j0 = p->fj = j;
+    p->sub = 0;
     p->t_end = (cs_real)PREDICT_HORIZON_S;
     p->asi_meas = asi_so_far;
     p->asi_max = 0;
@@ -109,15 +117,19 @@ static void finish(predict_t *p)
     p->next++;
 }
 
-/* One grid interval of the model. Returns 1 when the forecast is over. */
+/* One model step; at the end of a grid interval the crush, time and ASI
+ * bookkeeping. Returns 1 when the forecast is over. */
 static int advance(predict_t *p)
 {
-    const lpm_model_t *m = p->m;
     cs_real v, dv, a;
-    uint32_t ring = p->win + 1, j = ++p->fj;
-    int64_t q = (int64_t)j - (int64_t)p->win;   /* the point W grid intervals back */
+    uint32_t ring = p->win + 1, j;
+    int64_t q;
 
-    lpm_step(&p->s, m, p->grid_dt, PREDICT_SUBSTEPS);
+    lpm_step(&p->s, p->m, p->h, 1);
+    if (++p->sub < PREDICT_SUBSTEPS) return 0;
+    p->sub = 0;
+    j = ++p->fj;
+    q = (int64_t)j - (int64_t)p->win;   /* the point W grid intervals back */
     v = p->s.v[0];
     if (p->s.x[0] > p->best_x && !p->peaked) p->best_x = p->s.x[0];
     if (!p->peaked && v <= 0) {
@@ -126,8 +138,8 @@ static int advance(predict_t *p)
     }
     p->v_prev = v;
     /* q is measured (hist: the logger records one grid point per G ticks
-     * while the forecast runs ahead, so hist never overwrites a point the
-     * forecast still needs) or modelled (fw, by grid index) */
+     * while the forecast advances spt/SUBSTEPS >= 1/G per tick, so hist
+     * never overwrites a point the forecast still needs) or modelled (fw) */
     dv = v - (q <= (int64_t)p->j0 ? hist_at(p, q) : p->fw[(uint32_t)q % ring]);
     p->fw[j % ring] = v;
     a = (dv < 0 ? -dv : dv) * p->asi_k;
@@ -147,7 +159,7 @@ void predict_step(predict_t *p, const kin_result_t *r, const asi_t *w)
         p->started = 1;
     }
     if (p->busy) {
-        for (int i = 0; i < PREDICT_GRID_PER_TICK; i++)
+        for (uint32_t i = 0; i < p->spt; i++)
             if (advance(p)) {
                 finish(p);
                 break;

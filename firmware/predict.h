@@ -14,8 +14,11 @@
  * deflection so far is the deepest measured crush.
  *
  * Forward: semi-implicit Euler (lpm_step) on a grid of G = round(1 ms * fs)
- * samples (1 ms at 10 kHz), PREDICT_SUBSTEPS steps per grid interval, at most
- * PREDICT_GRID_PER_TICK grid intervals per tick. It ends when the vehicle
+ * samples (1 ms at 10 kHz), PREDICT_SUBSTEPS steps per grid interval. Work
+ * per tick is bounded whatever the model: spt = PREDICT_WORK / n_elem model
+ * steps (at least 1; 4 for a one-element PWLPM: 2 grid intervals per tick),
+ * raised to SUBSTEPS / G at low rates so that a forecast always outruns the
+ * measured history it reads. It ends when the vehicle
  * has passed maximum crush and the model's contact force is zero (free
  * flight: no later window can raise the ASI), or at PREDICT_HORIZON_S.
  * Maximum crush: the largest grid x; its time where v crosses zero,
@@ -33,7 +36,7 @@
  * A prediction falls due at the first grid point at or after its at_s (or
  * the trigger, if that comes later, or when the previous forecast is
  * finished): at_s in the result is the time it actually started.
- * Per tick: O(PREDICT_GRID_PER_TICK * PREDICT_SUBSTEPS) model steps; the
+ * Per tick: spt model steps; the
  * start of a forecast copies nothing (the window's measured part is read
  * from the history ring); only the trigger tick fills in the grid points
  * since contact (O(W) at most, a few in practice).
@@ -51,7 +54,7 @@
 #define PREDICT_MAX 3           /* predictions at 10, 20, 30 ms after contact */
 #define PREDICT_WIN_MAX 64      /* most grid intervals in the 50 ms window */
 #define PREDICT_SUBSTEPS 2      /* model steps per grid interval */
-#define PREDICT_GRID_PER_TICK 2 /* grid intervals integrated per tick */
+#define PREDICT_WORK 4          /* element-steps per tick (model steps x elements) */
 #define PREDICT_HORIZON_S 0.300 /* longest forecast, s after contact */
 
 typedef struct {
@@ -68,6 +71,8 @@ typedef struct {
     uint32_t grid_n;           /* samples per grid interval (G) */
     cs_real grid_dt;           /* G * dt */
     uint32_t win;              /* W grid intervals per ASI window */
+    cs_real h;                 /* model step, grid_dt / PREDICT_SUBSTEPS */
+    uint32_t spt;              /* model steps per tick */
     cs_real asi_k;             /* 1 / (W * grid_dt * 12 g) */
     cs_real at_s[PREDICT_MAX]; /* when the predictions fall due */
     /* measured closing velocity on the grid, ring of win + 1, by grid index */
@@ -79,6 +84,7 @@ typedef struct {
     lpm_state_t s;
     cs_real fw[PREDICT_WIN_MAX + 1]; /* modelled grid velocities, by grid index */
     uint32_t j0, fj;           /* grid index of the start and of the model now */
+    uint32_t sub;              /* model steps done in the current grid interval */
     cs_real t_end;             /* horizon, model time */
     cs_real asi_meas;          /* ASI measured when the forecast started */
     cs_real best_x, best_t, v_prev, asi_max;

@@ -141,8 +141,8 @@ int main(void)
         CHECK(fabs(o->t_max_crush_s - tr.tm) < 0.0005, "prediction %d time %g vs truth %g (0.5 ms)", i, (double)o->t_max_crush_s, tr.tm);
         CHECK(fabs(o->asi - tr.asi) < 0.01 * tr.asi, "prediction %d ASI %g vs truth %g (1%%)", i, (double)o->asi, tr.asi);
     }
-    CHECK(steps <= PREDICT_GRID_PER_TICK * PREDICT_SUBSTEPS + 1e-2, "at most %d model steps per tick (%g)",
-          PREDICT_GRID_PER_TICK * PREDICT_SUBSTEPS, steps);
+    CHECK(p.spt == 4, "one element: %d model steps per tick (PREDICT_WORK / 1)", (int)p.spt);
+    CHECK(steps <= p.spt + 1e-2, "at most %d model steps per tick (%g)", (int)p.spt, steps);
 
     /* a trigger after the first due time: the first prediction starts at the
      * first grid point after it, the rest on schedule */
@@ -164,6 +164,37 @@ int main(void)
         CHECK(fabs(o->max_crush_m - tr.cm) < 0.005 * tr.cm, "heavy %d crush %g vs %g", i, (double)o->max_crush_m, tr.cm);
         CHECK(fabs(o->asi - tr.asi) < 0.01 * tr.asi, "heavy %d ASI %g vs %g", i, (double)o->asi, tr.asi);
     }
+
+    /* two elements (an engine mass of 200 kg on a stiff mount behind the
+     * vehicle): half the steps per tick, and the forecast still completes.
+     * The vehicle's state is measured, the mount's deflection and the engine's
+     * own velocity are not (they start equal to the vehicle's): the 16 Hz
+     * mount oscillation is then missed, about 6 % of crush here, so 8 %. */
+    model_pwl(&m, 1300);
+    m.n_mass = 2; m.n_elem = 2; m.mass_kg[1] = 200;
+    lpm_elem_t *mount = &m.elem[1];
+    memset(mount, 0, sizeof *mount);
+    mount->a = 1; mount->b = 0; mount->law = LPM_PWL;
+    lpm_pwl_const(&mount->k, (cs_real)2e6);
+    lpm_pwl_const(&mount->c, (cs_real)4e3);
+    truth(&m, 100);
+    tr = outcome();
+    predict_init(&p, &m, (cs_real)V0, FS);
+    CHECK(p.spt == 2, "two elements: %d model steps per tick (PREDICT_WORK / 2)", (int)p.spt);
+    n = feed(&p, 15, &steps);
+    CHECK(n == PREDICT_MAX, "two elements: three predictions (%d)", n);
+    CHECK(steps <= p.spt + 1e-2, "two elements: at most %d model steps per tick (%g)", (int)p.spt, steps);
+    for (int i = 0; i < n; i++)
+        CHECK(fabs(predict_get(&p, i)->max_crush_m - tr.cm) < 0.08 * tr.cm, "two elements %d: crush %g vs %g (8%%)",
+              i, (double)predict_get(&p, i)->max_crush_m, tr.cm);
+    /* at 1 kHz the grid is one sample: a forecast must advance at least one
+     * grid interval per tick to outrun the history it reads */
+    m.n_elem = 8;
+    predict_init(&p, &m, (cs_real)V0, 10000.0);
+    CHECK(p.spt == 1, "eight elements at 10 kHz: 1 step per tick (%d)", (int)p.spt);
+    predict_init(&p, &m, (cs_real)V0, 1000.0);
+    CHECK(p.spt == PREDICT_SUBSTEPS, "eight elements at 1 kHz: %d steps per tick (%d)", PREDICT_SUBSTEPS, (int)p.spt);
+    m.n_elem = 2;
 
     /* off: no model, unknown speed, rate beyond the window ring */
     CHECK(predict_init(&p, NULL, (cs_real)V0, FS) == 0 && p.m == NULL, "no model: off");

@@ -242,7 +242,9 @@ static int collect_seeds(ctx_t *c, double *zs, int max)
         memcpy(m.p, c->p, sizeof m.p);
         double *full = malloc(sizeof(double) * (size_t)MAX_SEEDS * np);
         int ne = c->n_ch == 1 ? fit_seed_pwl(&m, o->ch[0], full, MAX_SEEDS)
-                               : fit_seed_occupant(&m, o->ch[0], o->ch[1], full, MAX_SEEDS);
+               : model_param_index(c->k, "target_kg") >= 0
+                   ? fit_seed_vtv(&m, o->ch[0], o->ch[1], c->sign[1], full, MAX_SEEDS)
+                   : fit_seed_occupant(&m, o->ch[0], o->ch[1], full, MAX_SEEDS);
         for (int s = 0; s < ne && ns < max; s++) to_coords(c, full + (size_t)s * np, zs + (size_t)ns++ * c->nf);
         free(full);
     }

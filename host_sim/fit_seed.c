@@ -275,3 +275,47 @@ int fit_seed_occupant(const model_t *m, const pulse_t *veh, const pulse_t *occ, 
     free(sb);
     return ns;
 }
+
+int fit_seed_vtv(const model_t *m, const pulse_t *bul, const pulse_t *tgt, double sign, double *seeds, int max_seeds)
+{
+    const model_kind_t *k = m->kind;
+    int ix[NKEY];
+    /* The vehicle block's keys, with bullet_kg in the place of mass_kg. */
+    for (int i = 0; i < NKEY; i++) {
+        ix[i] = model_param_index(k, i == MASS ? "bullet_kg" : key[i]);
+        if (ix[i] < 0 && i != EXTRAP) return 0;
+    }
+    int it = model_param_index(k, "target_kg");
+    if (it < 0 || max_seeds < 1 || bul->dt_s != tgt->dt_s) return 0;
+    double cm = m->p[ix[CM]], vcal = m->p[ix[VCAL]] / 3.6, mb = m->p[ix[MASS]], mt = m->p[it];
+    if (!(cm > 0) || !(vcal > 0) || !(mb > 0) || !(mt > 0)) return 0;
+    if (sign == 0) sign = 1;
+    size_t n = bul->n < tgt->n ? bul->n : tgt->n;
+    size_t iend = (size_t)floor(fmax(bul->t_sep_s, tgt->t_sep_s) / bul->dt_s + 1e-9);
+    if (iend >= n) iend = n - 1;
+    double *u = malloc(sizeof(double) * n * 3), *w = u + n, *f = w + n;
+    int nr = 0;
+    for (size_t i = 1; i <= iend; i++) {
+        /* On the bullet's axis: approach alpha = x_b - x_t, contact force
+         * f = -m_b a_b = +m_t a_t (the mean of the two halves the noise). */
+        double alpha = bul->x_m[i] - sign * tgt->x_m[i];
+        if (!(alpha > 0)) continue;
+        u[nr] = alpha;
+        w[nr] = bul->v_ms[i] - sign * tgt->v_ms[i];
+        f[nr] = 0.5 * (-mb * bul->a_ms2[i] + mt * sign * tgt->a_ms2[i]);
+        nr++;
+    }
+    int ns = 0;
+    if (nr >= 16) {
+        block_t *b = malloc(sizeof(block_t) * (size_t)max_seeds);
+        ns = block_seeds(u, w, f, nr, cm, vcal, extrap_of(m, ix), grid, NG, b, max_seeds);
+        for (int s2 = 0; s2 < ns; s2++) {
+            double *q = seeds + (size_t)s2 * k->n_params;
+            memcpy(q, m->p, sizeof(double) * (size_t)k->n_params);
+            put_block(k, q, ix, &b[s2]);
+        }
+        free(b);
+    }
+    free(u);
+    return ns;
+}

@@ -36,4 +36,11 @@ int fit_seed_pwl(const model_t *m, const pulse_t *p, double *seeds, int max_seed
  * reaches). Returns the number of vectors written, 0 for other kinds. */
 int fit_seed_occupant(const model_t *m, const pulse_t *veh, const pulse_t *occ, double *seeds, int max_seeds);
 
+/* The same for vehicle to vehicle (bullet_kg, target_kg, the block above
+ * over the approach alpha = x_b - x_t): the contact force is
+ * -m_b a_b = m_t a_t on the bullet's axis, taken as the mean of the two.
+ * The target pulse is in its own frame: sign turns it onto the bullet's
+ * axis (-1 head-on, as fit_opts_t.ch_sign). */
+int fit_seed_vtv(const model_t *m, const pulse_t *bul, const pulse_t *tgt, double sign, double *seeds, int max_seeds);
+
 #endif

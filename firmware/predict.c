@@ -117,16 +117,19 @@ static void finish(predict_t *p)
     p->next++;
 }
 
-/* One model step; at the end of a grid interval the crush, time and ASI
- * bookkeeping. Returns 1 when the forecast is over. */
-static int advance(predict_t *p)
+/* n model steps (1, or a whole grid interval in one call); at the end of a
+ * grid interval the crush, time and ASI bookkeeping. Returns 1 when the
+ * forecast is over. */
+static int advance(predict_t *p, uint32_t n)
 {
     cs_real v, dv, a;
     uint32_t ring = p->win + 1, j;
     int64_t q;
 
-    lpm_step(&p->s, p->m, p->h, 1);
-    if (++p->sub < PREDICT_SUBSTEPS) return 0;
+    if (n == PREDICT_SUBSTEPS) lpm_step(&p->s, p->m, p->grid_dt, PREDICT_SUBSTEPS);  /* h = grid_dt / SUBSTEPS */
+    else lpm_step(&p->s, p->m, p->h, 1);
+    p->sub += n;
+    if (p->sub < PREDICT_SUBSTEPS) return 0;
     p->sub = 0;
     j = ++p->fj;
     q = (int64_t)j - (int64_t)p->win;   /* the point W grid intervals back */
@@ -159,11 +162,14 @@ void predict_step(predict_t *p, const kin_result_t *r, const asi_t *w)
         p->started = 1;
     }
     if (p->busy) {
-        for (uint32_t i = 0; i < p->spt; i++)
-            if (advance(p)) {
+        for (uint32_t left = p->spt; left;) {
+            uint32_t n = (p->sub == 0 && left >= PREDICT_SUBSTEPS) ? PREDICT_SUBSTEPS : 1;
+            if (advance(p, n)) {
                 finish(p);
                 break;
             }
+            left -= n;
+        }
         return;
     }
     if (k % p->grid_n == 0 && r->t_s + p->dt / 2 >= p->at_s[p->next])

@@ -44,7 +44,7 @@ int logger_init(logger_t *lg, const logger_cfg_t *c)
 {
     static const logger_report_t none;
     double fs = (double)c->rate_hz;
-    if (!(fs > 0) || c->axes < 1 || c->axes > CS_AXES) return -1;
+    if (!(fs > 0) || (c->axes != 1 && c->axes != 3)) return -1;   /* logger.h: 1 or 3 axes */
     if (!(c->quiet_g > 0) || !(c->quiet_s > 0) || !(c->max_event_s > 0) || !(c->post_s >= 0)) return -1;
     lg->cfg = *c;
     lg->cfg.kin.v0_ms = c->v0_ms;   /* one impact speed for the whole logger */
@@ -316,7 +316,10 @@ static void report_times(logger_t *lg, uint32_t step)
     const kin_result_t *k = &lg->snap;
     logger_report_t *r = &lg->report;
     if (step == 1) {
-        lg->onset_abs = lg->t_base + (double)k->onset_index * lg->inv_fs;
+        /* counted back from the trigger, modulo 2^32: the onset is sample -1
+         * (UINT32_MAX) when the pulse is on from the first sample */
+        uint32_t pre = k->trigger_index - k->onset_index;
+        lg->onset_abs = lg->t_base + ((double)k->trigger_index - (double)pre) * lg->inv_fs;
         r->trigger_time_s = (cs_real)lg->onset_abs;
     } else if (step == 2) {
         r->asi_time_s = (cs_real)(lg->t_base + (double)lg->snap_asi_start * lg->inv_fs);

@@ -11,17 +11,18 @@
 # The sanitized tree is built by the ordinary rules: the Makefile runs in a
 # shadow root (build/san-root/: symlinks to the sources, build -> build/san),
 # so every test script's build/... path points at the sanitized binaries
-# without a change to the scripts. The fuzz harnesses link a third build of
-# the library, instrumented for coverage (build/fuzz/{64,32}).
+# without a change to the scripts. The fuzz harnesses link a third build,
+# instrumented for coverage (build/fuzz/{64,32}).
 
 SAN_CC    ?= clang
 SAN_FLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
 FUZZ_FLAGS := $(SAN_FLAGS) -fsanitize=fuzzer-no-link
 FUZZ_SECONDS ?= 60
-FUZZ_NAMES := $(patsubst tests/fuzz/fuzz_%.c,%,$(wildcard tests/fuzz/fuzz_*.c))
-FUZZ_BINS  := $(foreach f,$(FUZZ_NAMES),$(BUILD)/fuzz/fuzz_$(f) $(BUILD)/fuzz/fuzz_$(f)_f32)
+FUZZ_NAMES := $(patsubst tests/fuzz/fuzz_%.c,%,$(filter-out tests/fuzz/fuzz_main.c,$(wildcard tests/fuzz/fuzz_*.c)))
+# every harness on the double build; the logger also on the float build (the target's arithmetic)
+FUZZ_BINS  := $(foreach f,$(FUZZ_NAMES),$(BUILD)/fuzz/fuzz_$(f)) $(BUILD)/fuzz/fuzz_logger_f32
 
-.PHONY: sanitize fuzz fuzz-build fuzz-libs
+.PHONY: sanitize fuzz fuzz-build
 sanitize:
 	@CC_SAN='$(SAN_CC)' SAN_FLAGS='$(SAN_FLAGS)' sh tests/sanitize.sh
 
@@ -33,15 +34,26 @@ $(BUILD)/bench/core_bench: override CFLAGS := -O2 -g
 $(BUILD)/bench/core_bench: override CC := cc
 endif
 
-# The library, coverage-instrumented (the Makefile's own rules, another BUILD).
-fuzz-libs:
-	@$(MAKE) --no-print-directory BUILD=$(BUILD)/fuzz CC=$(SAN_CC) CFLAGS='$(FUZZ_FLAGS)' \
-	    $(BUILD)/fuzz/libcs64.a $(BUILD)/fuzz/libcs32.a
+# The harnesses link a coverage-instrumented build of the library (the float
+# one only needs the core and the HAL: fuzz_logger_f32).
+FUZZ_SRC64 := $(FW_SRC) $(HOST_SRC)
+FUZZ_SRC32 := $(FW_SRC) $(wildcard hal/*.c hal/host/*.c)
+FUZZ_CFLAGS = $(FUZZ_FLAGS) $(filter-out -MMD -MP,$(BASEFLAGS)) -MMD -MP
+$(BUILD)/fuzz/64/%.o: %.c
+	@mkdir -p $(@D)
+	$(SAN_CC) $(FUZZ_CFLAGS) -DCS_REAL_DOUBLE -c $< -o $@
+$(BUILD)/fuzz/32/%.o: %.c
+	@mkdir -p $(@D)
+	$(SAN_CC) $(FUZZ_CFLAGS) -c $< -o $@
+$(BUILD)/fuzz/lib64.a: $(patsubst %.c,$(BUILD)/fuzz/64/%.o,$(FUZZ_SRC64))
+	@rm -f $@; $(AR) rcs $@ $^
+$(BUILD)/fuzz/lib32.a: $(patsubst %.c,$(BUILD)/fuzz/32/%.o,$(FUZZ_SRC32))
+	@rm -f $@; $(AR) rcs $@ $^
 
-$(BUILD)/fuzz/fuzz_%_f32: tests/fuzz/fuzz_%.c tests/fuzz/fuzz_util.h fuzz-libs
-	$(SAN_CC) $(SAN_FLAGS) -fsanitize=fuzzer $(BASEFLAGS) -MF $@.d -o $@ $< $(BUILD)/fuzz/libcs32.a -lm
-$(BUILD)/fuzz/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz_util.h fuzz-libs
-	$(SAN_CC) $(SAN_FLAGS) -fsanitize=fuzzer $(BASEFLAGS) -DCS_REAL_DOUBLE -MF $@.d -o $@ $< $(BUILD)/fuzz/libcs64.a -lm
+$(BUILD)/fuzz/fuzz_%_f32: $(BUILD)/fuzz/32/tests/fuzz/fuzz_%.o $(BUILD)/fuzz/lib32.a
+	$(SAN_CC) $(SAN_FLAGS) -fsanitize=fuzzer -o $@ $^ -lm
+$(BUILD)/fuzz/fuzz_%: $(BUILD)/fuzz/64/tests/fuzz/fuzz_%.o $(BUILD)/fuzz/lib64.a
+	$(SAN_CC) $(SAN_FLAGS) -fsanitize=fuzzer -o $@ $^ -lm
 
 fuzz-build: $(FUZZ_BINS)
 
@@ -55,3 +67,18 @@ fuzz: fuzz-build
 	    rc=$$?; grep -E "^(stat::number_of_executed_units|stat::new_units_added)|^#[0-9]+.*DONE" $(BUILD)/fuzz/$$n.log; \
 	    [ $$rc -eq 0 ] || { echo "$$n: FAILED (exit $$rc), see $(BUILD)/fuzz/$$n.log"; tail -40 $(BUILD)/fuzz/$$n.log; exit 1; }; \
 	done; echo "fuzz: all harnesses ran $(FUZZ_SECONDS) s without a finding"
+
+# The same harnesses without libFuzzer, for `make test` (tests/fuzz_test.sh):
+# tests/fuzz/fuzz_main.c replays the committed corpus and a bounded number of
+# deterministic mutations of it, on the ordinary build (and, under make
+# sanitize, on the sanitized one).
+FUZZ_REPLAY := $(foreach f,$(FUZZ_NAMES),$(BUILD)/fuzz-replay/fuzz_$(f)) $(BUILD)/fuzz-replay/fuzz_logger_f32
+$(BUILD)/fuzz-replay/fuzz_%_f32: $(BUILD)/32/tests/fuzz/fuzz_%.o $(BUILD)/32/tests/fuzz/fuzz_main.o $(LIB32)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
+$(BUILD)/fuzz-replay/fuzz_%: $(BUILD)/64/tests/fuzz/fuzz_%.o $(BUILD)/64/tests/fuzz/fuzz_main.o $(LIB64)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
+all: $(FUZZ_REPLAY)
+
+-include $(wildcard $(BUILD)/fuzz/*/*/*/*.d)

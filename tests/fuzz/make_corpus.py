@@ -1,0 +1,119 @@
+#!/usr/bin/env python3
+"""make_corpus.py - write the seed corpus tests/fuzz/corpus/NAME/ (committed).
+
+Valid inputs of every reader (so the fuzzer starts past the headers), a few
+typical refusals, the model files of the CLI tests, and logger streams with a
+crash pulse, faults and special values (format: tests/fuzz/fuzz_logger.c).
+Run from the top of the tree: python3 tests/fuzz/make_corpus.py
+"""
+import math, os, re, struct
+
+SEP = b"\n--8<--\n"
+OUT = "tests/fuzz/corpus"
+
+
+def put(name, data):
+    path = os.path.join(OUT, name)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "wb") as f:
+        f.write(data if isinstance(data, bytes) else data.encode())
+
+
+def pulse(i, n=20):
+    return -10.0 * math.sin(math.pi * i / (n - 1))
+
+# ---- CSV ----
+rows = "".join("%.4f,%.6f\n" % (-0.001 + 1e-4 * i, pulse(i)) for i in range(20))
+put("record_csv/one_axis.csv", "time_s,accel_g\n" + rows)
+put("record_csv/bom_crlf.csv", "\ufefftime_s , Accel_G\r\n" + rows.replace("\n", "\r\n"))
+put("record_csv/comments.csv", "# exported\n\n# by hand\ntime_s,accel_g\n" + rows + "\n\n")
+put("record_csv/three_axis.csv", "time_s,accel_g,ay_g,az_g\n" +
+    "".join("%.4f,%.6f,%.3f,%.3f\n" % (1e-4 * i, pulse(i), 0.1 * i, -0.2) for i in range(20)))
+put("record_csv/yaw.csv", "time_s,accel_g,ay_g,az_g,yaw_dps\n" +
+    "".join("%g,%g,0,0,%g\n" % (1e-3 * i, pulse(i), 2.5 * i) for i in range(12)))
+put("record_csv/irregular.csv", "time_s,accel_g\n0,0\n0.001,1\n0.003,2\n" + "".join("%g,0\n" % (0.004 + 1e-3 * i) for i in range(10)))
+put("record_csv/nan.csv", "time_s,accel_g\n" + rows.replace("-10.000000", "nan"))
+put("record_csv/drift.csv", "time_s,accel_g\n" + "".join("%.6f,0\n" % (i * 1e-3 * (1 + 5e-5 * i)) for i in range(200)))
+
+# ---- EV5 ----
+def ev5_head(rows_, title="SMALL", clsspd="57.09"):
+    return ("----- EV5 -----\n----- TEST -----\nV5|%s|a|b|c|d|e|f|g|h|i|j|k|l|%s|0\n"
+            "----- VEHICLE -----\n1|16|03|2018|M|4S|V|4CIF|2.5|AF|1719|1514\n"
+            "----- INSTRUMENTATION -----\n%s----- END -----\n" % (title, clsspd, rows_))
+
+
+def ev5_row(curno, axis, nfp=0, nlp=19, delt=100, loc="FLLR", units="G'S", vehno=1):
+    return "%d|%d|AC|NA|%s|%s|SEC|%s|2800|X|X|800|21|57.09|%d|%d|%d|AM|P|SENSOR\n" % (
+        vehno, curno, loc, axis, units, nfp, nlp, delt)
+
+
+def ev5_curve(nfp=0, n=20, delt=100, scale=1.0):
+    return "".join("%.6f\t%.6f\n" % ((nfp + i) * delt * 1e-6, scale * pulse(i, n)) for i in range(n))
+
+one = ev5_head(ev5_row(1, "XG"))
+put("record_ev5/one_axis", b"E" + one.encode() + SEP + ev5_curve().encode())
+put("record_ev5/by_curve", b"1" + one.encode() + SEP + ev5_curve().encode())
+three = ev5_head(ev5_row(1, "XG", -5, 14) + ev5_row(2, "YG", -5, 14) + ev5_row(3, "ZG", -5, 14))
+put("record_ev5/three_axis", b"E" + three.encode() + SEP + ev5_curve(-5).encode() + SEP +
+    ev5_curve(-5, scale=0.1).encode() + SEP + ev5_curve(-5, scale=-0.2).encode())
+si = ev5_head(ev5_row(2, "YG") + ev5_row(1, "XG", units="M/S**2"), clsspd="0")
+put("record_ev5/si_units", b"E" + si.encode() + SEP + ev5_curve(scale=9.80665).encode() + SEP + ev5_curve().encode())
+put("record_ev5/count_mismatch", b"E" + ev5_head(ev5_row(1, "XG", nlp=24)).encode() + SEP + ev5_curve().encode())
+with open("tests/data/nhtsa-10146/v10146.EV5", "rb") as f:
+    shipped = f.read().replace(b"|93|", b"|1|").replace(b"|-500|2999|", b"|-5|14|")
+put("record_ev5/shipped_header", b"E" + shipped + SEP + ev5_curve(-5).encode())
+
+# ---- ISO-MME ----
+mme = "Data format edition number  :1.6\nLaboratory test ref. number :T\nMass test object 1          :1500 kg\nVelocity test object 1      :15.0\n"
+chn = ("Instrumentation standard    :ISO 6487\nNumber of channels          :4\n"
+       "Name of channel 001         :10VEHCCG0000ACXP / x\nName of channel 002         :10VEHCCG0000ACYP / y\n"
+       "Name of channel 003         :10VEHCCG0000ACZP / z\nName of channel 004         :11HEAD0000H3ACXP / head\n")
+
+
+def mme_chan(unit="g", n=12, scale=1.0):
+    return ("Name of the channel         :test\nLaboratory channel code     :NOVALUE\nUnit                        :%s\n"
+            "Sampling interval           :0.0001\nTime of first sample        :-0.001\nNumber of samples           :%d\n"
+            "Time axis                   :implicit\n" % (unit, n) +
+            "".join("%.9g\n" % (scale * pulse(i, n)) for i in range(n)))
+
+put("record_mme/folder", b"D" + SEP.join(s.encode() for s in (mme, chn, mme_chan(), mme_chan(scale=0.1), mme_chan("m/s**2", scale=9.8))))
+put("record_mme/mme_file", b"F" + SEP.join(s.encode() for s in (mme.replace("15.0", "54 km/h"), chn.replace("ACYP", "ACQP"), mme_chan())))
+put("record_mme/bad_unit", b"D" + SEP.join(s.encode() for s in (mme, chn, mme_chan("furlong"))))
+
+# ---- model files: every model of the CLI tests and test_model_file.c ----
+k = 0
+for script in ("tests/simulate_test.sh", "tests/fit_test.sh"):
+    with open(script) as f:
+        text = f.read()
+    for body in re.findall(r"<<'M'\n(.*?)\nM\n", text, re.S):
+        if body.lstrip().startswith(("#", "model")):
+            k += 1
+            put("model_file/%s_%d.model" % (os.path.basename(script)[:-3], k), body + "\n")
+put("model_file/comments.model", "# c\n\n  model = msd1 # kind\nmass_kg=873\nk = 3.2154e5\n c = 33.5\t\nv0_kmh = 35\n")
+put("model_file/duplicate.model", "model = msd1\nmass_kg = 873\nmass_kg = 874\n")
+
+# ---- logger streams ----
+def stream(rate=0, axes=1, v0=1, rng=0, body=()):
+    out = bytes([rate, axes, v0, rng])
+    for flags, rep, vals in body:
+        out += bytes([flags, rep]) + b"".join(struct.pack("<H", v & 0xFFFF) for v in vals[:max(axes, 1)])
+    return out
+
+
+def g(a):
+    return int(round(a / 0.05))
+
+quiet = [(0, 199, [0, 0, 0])]
+crash = [(0, 3, [g(-20 * math.sin(math.pi * i / 250)), g(2 * math.sin(math.pi * i / 250)), 0]) for i in range(250)]
+tail = [(0, 255, [0, 0, 0])] * 12
+put("logger/crash_1axis", stream(body=quiet + crash + tail))
+put("logger/crash_3axis", stream(axes=3, body=quiet + crash + tail))
+put("logger/crash_no_v0", stream(v0=0, body=quiet + crash + tail))
+faulty = list(crash)
+for i in range(0, 250, 25):
+    faulty[i] = (1 if i % 50 else 2, 0, [0x7FF0 + (i // 25) % 16, 0x7FF1, 0x7FF5])
+put("logger/crash_faults", stream(axes=3, body=quiet + faulty + tail))
+put("logger/specials", stream(axes=3, body=[(f, 1, [0x7FF0 + j, 0x7FFF - j, g(j)]) for j, f in enumerate(range(0, 256, 16))] + tail[:3]))
+put("logger/two_events", stream(rate=1, body=quiet + crash + tail + crash + tail))
+put("logger/refused_axes", stream(axes=2, body=quiet))
+put("logger/slow_rate", stream(rate=5, body=quiet + crash[:50]))

@@ -203,8 +203,7 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
     }
     qsort(r->cand, (size_t)r->n_cand, sizeof r->cand[0], cmp_cand);
 
-    if (r->misfit)
-        for (int i = 0; i < r->n_cand; i++)
+    for (int i = 0; i < r->n_cand; i++)
             if (r->cand[i].valid && r->cand[i].delta_ic < DIAG_DELTA_IC) { r->best = i; break; }
     compare(&r->before, p, &r->sim_base);
     r->rebound_before_kmh = rebound_kmh(r->sim_base.v_ms, n);

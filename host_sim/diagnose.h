@@ -17,9 +17,11 @@
  *      closes, ...), and, for an offset, a quarter of the improvement lies
  *      after separation. Improvement elsewhere is expected: with the physics
  *      added, the base parameters stop compensating for it;
- *   6. when the base residual below DIAG_SPLIT_HZ exceeds the noise there
- *      (the misfit test), name the best valid candidate with delta BIC <
- *      DIAG_DELTA_IC, or else `unexplained`; without misfit, `none`.
+ *   6. name the best valid candidate with delta BIC < DIAG_DELTA_IC; without
+ *      one, the finding is `unexplained` when the base residual below
+ *      DIAG_SPLIT_HZ exceeds the noise there (the misfit test), else `none`.
+ *      (Gating the naming on the misfit test too cost detections of real
+ *      effects in the proof without removing a false alarm.)
  * Pure helpers (stats, windows) are separate so they can be tested against
  * hand-derived values.
  */

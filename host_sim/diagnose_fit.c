@@ -25,6 +25,9 @@
 #define MAX_H_S 2e-5       /* integrator sub-step (stiff engine and barrier contacts) */
 #define MODEL_PAD_S 0.01   /* at-rest samples before impact, for the model's filter */
 #define MAX_PULSE_S 0.25
+#ifndef DIAG_BASE_RUNS
+#define DIAG_BASE_RUNS 1
+#endif
 
 int diag_pulse_make(diag_pulse_t *p, const record_t *r, double mass_kg, double v0_kmh, char *err, size_t errlen)
 {
@@ -360,7 +363,9 @@ int diag_fit_base(model_t *m, const diag_pulse_t *p)
         double g = lsq(&cand[s], p, 1500);
         if (g < f) { f = g; *m = cand[s]; }
     }
-    if (p->has_cal) {
+    /* the global fit from several random streams: a base stuck in a local
+     * minimum would hand its misfit to whichever extension escapes it */
+    for (int seed = 1; p->has_cal && seed <= DIAG_BASE_RUNS; seed++) {
         fit_opts_t o;
         fit_result_t res;
         char err[256];
@@ -368,7 +373,7 @@ int diag_fit_base(model_t *m, const diag_pulse_t *p)
         o.model = *m;
         o.ch[0] = &p->cal;
         o.method = FIT_DEFAULT;
-        o.seed = 1;
+        o.seed = (uint64_t)seed;
         o.substeps = (int)ceil(p->dt_s / MAX_H_S);
         if (fit_run(&o, &res, err, sizeof err) == 0) {
             model_t t = res.model;

@@ -89,3 +89,4 @@ double diag_low_ratio_cfc(double fs_hz, int cfc, double f_hz)
     free(y);
     return r;
 }
+

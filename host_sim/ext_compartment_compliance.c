@@ -2,15 +2,15 @@
  * (mass_kg - compartment_mass_kg) carries the crush law, the compartment is
  * joined to it by a spring of natural frequency frequency_hz (on the reduced
  * mass, 10% damping), and the sensor sits on the compartment. The range
- * reaches 250 Hz: a concealed compartment effect (under 20% of the peak) is a
- * stiff link; above that it is a sensor-mount resonance, not a compartment. */
+ * stops at 120 Hz, below the structural ringing (150-900 Hz) that every
+ * CFC 60 record carries: a link resonance up there would fit noise. */
 #include <math.h>
 #include <stdio.h>
 #include "ext.h"
 
 #define ZETA 0.1
 static const model_param_t params[] = {EXT_PWLPM_PARAMS, {"compartment_mass_kg", 20, 5000, MP_LOG},
-                                       {"frequency_hz", 5, 250, MP_LOG}};
+                                       {"frequency_hz", 5, 120, MP_LOG}};
 extern const model_kind_t model_pwlpm;
 
 static int build(const double *p, model_sys_t *sys, char *err, unsigned long errlen)
@@ -39,9 +39,9 @@ const model_kind_t model_compartment_compliance = {
 
 static int start(int i, double mass_kg, double dmax_m, double *ext)
 {
-    static const double f[] = {30, 80, 160};
+    static const double f[] = {25, 50, 90};
     (void)dmax_m;
-    if (i < 3) { ext[0] = 0.75 * mass_kg; ext[1] = f[i]; }
+    if (i < 3) { ext[0] = 0.7 * mass_kg; ext[1] = f[i]; }
     return 3;
 }
 

@@ -50,9 +50,9 @@ const model_kind_t model_secondary_mass_impact = {
 static int start(int i, double mass_kg, double dmax_m, double *ext)
 {
     /* a grid over where the engine strikes and how heavy it is */
-    static const double g[] = {0.35, 0.55, 0.75, 0.9}, me[] = {0.05, 0.12};
-    if (i < 8) { ext[0] = g[i % 4] * dmax_m; ext[1] = me[i / 4] * mass_kg; ext[2] = 15; }
-    return 8;
+    static const double g[] = {0.35, 0.55, 0.75, 0.9};
+    if (i < 4) { ext[0] = g[i] * dmax_m; ext[1] = 0.1 * mass_kg; ext[2] = 15; }
+    return 4;
 }
 
 /* The engine has reached the barrier. */

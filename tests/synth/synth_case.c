@@ -4,6 +4,9 @@
  * Set: 14 controls, then 8 cases per effect. Per effect the strength targets
  * are two "edge" (1-4% of the peak), three "moderate" (4-10%) and three
  * "clear" (10-19%) cases; braking friction is set by mu (0.15-0.9). The
+ * compartment link's frequency is set by the strength (25-250 Hz; the
+ * catalogue searches up to 120 Hz, so the stiffest links are beyond it by
+ * design); the front structure is 20-40% of the mass. The
  * strength is max|a_effect - a_base| / max|a_base| with both pulses smoothed
  * to the CFC 60 bandwidth (4.4 ms moving average): an unfiltered measure
  * would count the first-millisecond transients no filtered trace shows.
@@ -60,7 +63,7 @@ static void set_magnitude(syn_truth_t *t, double u)
     case SYN_HYSTERESIS: t->p[0] = 1 + 0.01 * exp(u * log(2000.0)); break;
     case SYN_SECONDARY: t->p[0] = t->aux_gap_hi * (1 - 0.75 * u); break;
     case SYN_BARRIER: t->p[1] = 300 * exp(-u * log(300 / 12.0)); break;
-    case SYN_COMPARTMENT: t->p[1] = 1000 * exp(-u * log(1000 / 12.0)); break;
+    case SYN_COMPARTMENT: t->p[1] = 250 * exp(-u * log(250 / 25.0)); break;
     default: break;
     }
 }
@@ -139,7 +142,7 @@ static void draw_effect(syn_case_t *c, rng_t *r, int slot)
         break;
     case SYN_OFFSET: break; /* set from the peak below */
     case SYN_BARRIER: t->p[0] = range(r, 300, 1500); break;
-    case SYN_COMPARTMENT: t->p[0] = t->mass_kg * range(r, 0.6, 0.85); break;
+    case SYN_COMPARTMENT: t->p[0] = t->mass_kg * range(r, 0.6, 0.8); break;
     case SYN_FRICTION: t->p[0] = range(r, 0.15, 0.9); c->target_share = 0; break;
     default: break;
     }

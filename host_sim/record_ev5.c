@@ -64,7 +64,7 @@ static void copy(char *dst, size_t n, const char *src)
 static int int_field(const char *s, int *v)
 {
     double d;
-    if (rec_number(s, &d) != 0 || d != floor(d)) return -1;
+    if (rec_number(s, &d) != 0 || d != floor(d) || fabs(d) > 2147483647.0) return -1;   /* (int) of more is undefined */
     *v = (int)d;
     return 0;
 }
@@ -89,7 +89,9 @@ static int parse_row(ev5_head_t *h, char **f, int n, const char *path, long line
     if (rec_number(f[14], &r->nfp) || rec_number(f[15], &r->nlp) || rec_number(f[16], &r->delt_us))
         return rec_fail(err, errlen, path, line, "NFP `%s`, NLP `%s` or DELT `%s` is not a number",
                         f[14], f[15], f[16]);
-    if (r->nfp != floor(r->nfp) || r->nlp != floor(r->nlp) || r->nlp < r->nfp)
+    /* indices are 32-bit integers: a larger one would not convert to a count */
+    if (r->nfp != floor(r->nfp) || r->nlp != floor(r->nlp) || r->nlp < r->nfp || fabs(r->nfp) > 2147483647.0 ||
+        fabs(r->nlp) > 2147483647.0)
         return rec_fail(err, errlen, path, line, "NFP %g / NLP %g are not an index range", r->nfp, r->nlp);
     if (!(r->delt_us > 0))
         return rec_fail(err, errlen, path, line, "DELT %g us is not a positive sample interval", r->delt_us);
@@ -177,7 +179,9 @@ static int read_curve(const ev5_row_t *rw, const char *hpath, const char *cpath,
     if (want < REC_MIN_SAMPLES)
         return rec_fail(err, errlen, hpath, rw->line, "%zu samples (NFP..NLP), need at least %d", want, REC_MIN_SAMPLES);
     double dt = rw->delt_us * 1e-6;
-    double *v = malloc(want * sizeof *v);
+    /* grown as samples arrive: the header's count alone must not allocate */
+    size_t cap = want < 65536 ? want : 65536;
+    double *v = malloc(cap * sizeof *v);
     rec_text_t *t = calloc(1, sizeof *t);
     size_t i = 0;
     int got, rc = -1;
@@ -204,6 +208,13 @@ static int read_curve(const ev5_row_t *rw, const char *hpath, const char *cpath,
             rec_fail(err, errlen, cpath, t->line, "time %.9g, want %.9g for sample %.0f at DELT %g us (irregular time step)",
                      ts, expect, rw->nfp + (double)i, rw->delt_us);
             goto out;
+        }
+        if (i == cap) {
+            size_t c2 = cap < want / 2 ? 2 * cap : want;
+            double *p = realloc(v, c2 * sizeof *v);
+            if (!p) { rec_fail(err, errlen, cpath, t->line, "out of memory"); goto out; }
+            v = p;
+            cap = c2;
         }
         v[i++] = a * scale;
     }

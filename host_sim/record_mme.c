@@ -16,6 +16,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 #include <dirent.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -154,7 +155,7 @@ static int read_channel(const char *path, mme_chan_t *c, char *err, size_t errle
     if (!t) return rec_fail(err, errlen, path, 0, "out of memory");
     int rc = -1, got, have = 0, data = 0;
     double n_decl = -1;
-    size_t i = 0;
+    size_t i = 0, cap = 0;
     c->v = NULL;
     c->scale = 0;
     if (rec_open(t, path, err, errlen) != 0) goto out;
@@ -170,7 +171,7 @@ static int read_channel(const char *path, mme_chan_t *c, char *err, size_t errle
                 if (!num) { rec_fail(err, errlen, path, t->line, "Time of first sample `%s` is not a number (s)", v); goto out; }
                 c->t0 = d; have |= 2;
             } else if (rec_same(k, "Number of samples")) {
-                if (!num || d < REC_MIN_SAMPLES || d != (double)(size_t)d) {
+                if (!num || d < REC_MIN_SAMPLES || d > 4294967295.0 || d != floor(d)) {   /* (size_t) of more is undefined */
                     rec_fail(err, errlen, path, t->line, "Number of samples `%s`: need an integer >= %d", v, REC_MIN_SAMPLES);
                     goto out;
                 }
@@ -190,13 +191,22 @@ static int read_channel(const char *path, mme_chan_t *c, char *err, size_t errle
             static const char *key[] = {"Sampling interval", "Time of first sample", "Number of samples", "Unit"};
             for (int b = 0; b < 4; b++)
                 if (!(have & (1 << b))) { rec_fail(err, errlen, path, t->line, "header has no `%s`", key[b]); goto out; }
-            c->v = malloc((size_t)n_decl * sizeof *c->v);
+            /* grown as samples arrive: the declared count alone must not allocate */
+            cap = (size_t)n_decl < 65536 ? (size_t)n_decl : 65536;
+            c->v = malloc(cap * sizeof *c->v);
             if (!c->v) { rec_fail(err, errlen, path, t->line, "out of memory"); goto out; }
             data = 1;
         }
         double a;
         if (rec_number(sv, &a) != 0) { rec_fail(err, errlen, path, t->line, "sample `%s` is not a finite number", sv); goto out; }
         if (i == (size_t)n_decl) { rec_fail(err, errlen, path, t->line, "more samples than Number of samples = %.0f", n_decl); goto out; }
+        if (i == cap) {
+            size_t c2 = cap < (size_t)n_decl / 2 ? 2 * cap : (size_t)n_decl;
+            double *p = realloc(c->v, c2 * sizeof *c->v);
+            if (!p) { rec_fail(err, errlen, path, t->line, "out of memory"); goto out; }
+            c->v = p;
+            cap = c2;
+        }
         c->v[i++] = a * c->scale;
     }
     if (got < 0) goto out;

@@ -117,3 +117,13 @@ put("logger/specials", stream(axes=3, body=[(f, 1, [0x7FF0 + j, 0x7FFF - j, g(j)
 put("logger/two_events", stream(rate=1, body=quiet + crash + tail + crash + tail))
 put("logger/refused_axes", stream(axes=2, body=quiet))
 put("logger/slow_rate", stream(rate=5, body=quiet + crash[:50]))
+
+# ---- regressions (bugs found by fuzzing, fixed) ----
+# EV5 NLP / VEHNO beyond the integer range: undefined conversion (UBSan)
+put("record_ev5/huge_indices", b"E" + ev5_head(ev5_row(1, "XG", nlp=10**30)).encode() + SEP + ev5_curve().encode())
+put("record_ev5/huge_vehno", b"E" + ev5_head(ev5_row(1, "XG").replace("1|1|", "1e20|1|", 1)).encode() + SEP + ev5_curve().encode())
+# a header count of 2e9 samples with a 20-sample curve: refused without allocating 16 GB first
+put("record_ev5/count_2e9", b"E" + ev5_head(ev5_row(1, "XG", nlp=2 * 10**9)).encode() + SEP + ev5_curve().encode())
+# ISO-MME Number of samples beyond size_t (undefined conversion) and 4e9 declared, 12 present
+put("record_mme/huge_count", b"D" + SEP.join(s.encode() for s in (mme, chn, mme_chan().replace(":12\n", ":1e30\n"))))
+put("record_mme/count_4e9", b"D" + SEP.join(s.encode() for s in (mme, chn, mme_chan().replace(":12\n", ":4000000000\n"))))

@@ -10,23 +10,32 @@
  * stands for the interval [(k-n+0.5)/fs, (k+0.5)/fs]; it starts full of zeros
  * (the vehicle at rest before the recording).
  *
- * No drift: each sample is quantised once to an int32 count of 2^-16 g
- * (round to nearest, ties to even; far below any accelerometer's resolution), and the window sum is
- * an exact int64 sum of counts: adding the new count and subtracting the
- * oldest leaves no rounding behind, however long the logger runs. The mean is
- * therefore exactly the mean of the quantised window at every sample; only
- * the final conversion to cs_real rounds, afresh each time. Counts saturate at
- * +-32767 g (counted in asi_t.clamped); a non-finite sample repeats the
- * previous one (counted in asi_t.faults).
+ * No drift: each sample is quantised once to an int32 count of 2^-10 g
+ * (round to nearest, ties to even; about 1 mg, below the resolution of a
+ * crash accelerometer's 16-bit range), and the window sum is an exact int32
+ * sum of counts: adding the new count and subtracting the oldest leaves no
+ * rounding behind, however long the logger runs. The mean is therefore
+ * exactly the mean of the quantised window at every sample; only the final
+ * conversion to cs_real rounds, afresh each time. Range: a count saturates
+ * at qmax = min(32767 g, (2^31 - 1) / n counts) (counted in asi_t.clamped),
+ * so that |sum| <= n * qmax < 2^31 always: |mean| up to 2^31 / (n * 2^10) g,
+ * 4194 g at 10 kHz (n = 500), 838 g at 50 kHz, far beyond any vehicle's 50 ms
+ * mean. A non-finite sample repeats the previous one (asi_t.faults).
  *
  * Work per sample is O(1) (one slot in, one slot out per axis; no loop over
- * the window anywhere except asi_init's clearing). Memory: CS_AXES x
- * ASI_CAP int32 slots, ASI_CAP = CS_MAX_RATE_HZ / 20 (6 KB at 10 kHz).
- * The maximum is found on ASI^2 computed with 1/den (no square root or
- * division per sample); the window sums at the maximum are kept, and
- * asi_max() divides them by the exact n * 2^16 * limit, so each ratio is the
- * correctly rounded mean of the quantised window whenever the sum is
- * representable (|sum| < 2^24 in float), e.g. exactly 20/12 for 20 g.
+ * the window anywhere except asi_init's clearing), in 32-bit integers and
+ * float only (no 64-bit arithmetic, no library call on the M4F). Memory:
+ * CS_AXES x ASI_CAP int32 slots, ASI_CAP = CS_MAX_RATE_HZ / 20 (6 KB at
+ * 10 kHz). The maximum is found on ASI^2 computed with 1/den (one int-to-float
+ * conversion per axis; no square root or division per sample); the window
+ * sums at the maximum are kept, and asi_max() divides them by the exact
+ * n * 2^10 * limit, so each ratio is the correctly rounded mean of the
+ * quantised window whenever the sum is representable (|sum| < 2^24 in
+ * float), e.g. exactly 20/12 for 20 g.
+ *
+ * asi_step and asi_push are inline (the logger's hot path); asi_push moves
+ * the window without the running maximum, for a caller that calls
+ * asi_reset_max before it next reads the maximum (the logger while armed).
  */
 #ifndef ASI_H
 #define ASI_H
@@ -34,27 +43,31 @@
 #include <stdint.h>
 #include "cs_real.h"
 #include "cs_config.h"
+#include "cs_math.h"
 
 #define ASI_WINDOW_S 0.050
 #define ASI_CAP (CS_MAX_RATE_HZ / 20)   /* window slots per axis at the top rate */
-#define ASI_Q_BITS 16                   /* quantisation step 2^-16 g */
+#define ASI_Q_BITS 10                   /* quantisation step 2^-10 g */
+#define ASI_Q_ONE ((cs_real)(1L << ASI_Q_BITS))   /* counts per g (exact) */
 #define ASI_LIMIT_X_G 12.0
 #define ASI_LIMIT_Y_G 9.0
 #define ASI_LIMIT_Z_G 10.0
 
+/* The fields used every sample come first (short offsets on the M4F). */
 typedef struct {
-    int32_t q[CS_AXES][ASI_CAP];  /* the window, quantised counts */
-    int64_t sum[CS_AXES];         /* exact sum of the window's counts */
-    cs_real den[CS_AXES];         /* n * 2^16 * limit, exact: sum / den = mean / limit */
+    int32_t sum[CS_AXES];         /* exact sum of the window's counts */
     cs_real inv[CS_AXES];         /* 1 / den, for the per-sample comparison */
+    cs_real qmax;                 /* saturation, counts (an integer, exact) */
     uint32_t n;                   /* window length, samples */
     uint32_t pos;                 /* slot of the oldest sample (next to go) */
-    uint64_t count;               /* samples seen since asi_init */
     cs_real max2;                 /* largest ASI^2 since init / asi_reset_max */
+    uint64_t lap;                 /* samples before slot 0's current lap: pos + lap = samples seen */
     uint64_t max_index;           /* sample (0-based, since init) closing that window */
-    int64_t max_sum[CS_AXES];     /* the window sums there */
+    int32_t max_sum[CS_AXES];     /* the window sums there */
+    cs_real den[CS_AXES];         /* n * 2^10 * limit, exact: sum / den = mean / limit */
     uint32_t clamped, faults;     /* samples saturated / non-finite */
     double fs_hz;
+    int32_t q[CS_AXES][ASI_CAP];  /* the window, quantised counts */
 } asi_t;
 
 /* Set up for fs_hz with an all-zero window. Returns 0, or -1 when the window
@@ -62,7 +75,13 @@ typedef struct {
 int asi_init(asi_t *w, double fs_hz);
 
 /* Push one sample per axis (x, y, z in g; pass 0 for an absent axis). */
-void asi_step(asi_t *w, const cs_real a_g[CS_AXES]);
+static inline void asi_step(asi_t *w, const cs_real a_g[CS_AXES]);
+
+/* The same without the running maximum (see above). */
+static inline void asi_push(asi_t *w, const cs_real a_g[CS_AXES]);
+
+/* Samples pushed since asi_init. */
+static inline uint64_t asi_count(const asi_t *w) { return w->lap + w->pos; }
 
 /* ASI(t) of the current window. */
 cs_real asi_now(const asi_t *w);
@@ -84,5 +103,83 @@ void asi_reset_max(asi_t *w);
 /* EN 1317-2 impact severity class: "A" (ASI <= 1.0), "B" (<= 1.4),
  * "C" (<= 1.9), else "above C". */
 const char *asi_class(cs_real asi);
+
+/* ---- inline implementation ----------------------------------------------- */
+
+/* The window step when a scaled sample is beyond qmax or not finite (asi.c). */
+void asi_push_odd(asi_t *w, uint32_t p, cs_real vx, cs_real vy, cs_real vz);
+
+/* Round to the nearest count (ties to even, as the FPU's default mode: one
+ * instruction, the same on the M4F as on the host). */
+static inline int32_t asi_round(cs_real v)
+{
+#if defined(__ARM_FP) && !defined(CS_REAL_DOUBLE)
+    float r;
+    __asm__("vcvtr.s32.f32 %0, %1" : "=t"(r) : "t"(v));
+    int32_t q;
+    __builtin_memcpy(&q, &r, sizeof q);
+    return q;
+#elif defined(CS_REAL_DOUBLE)
+    return (int32_t)__builtin_lrint(v);
+#else
+    return (int32_t)__builtin_lrintf(v);
+#endif
+}
+
+/* One axis: count q in at slot p, the oldest out. */
+static inline void asi_put(asi_t *w, int i, uint32_t p, int32_t q)
+{
+    w->sum[i] += q - w->q[i][p];   /* |each| <= n qmax < 2^31 */
+    w->q[i][p] = q;
+}
+
+/* All axes into slot p. One test for the usual sample: the rounded sum of
+ * the magnitudes is at least the largest, and fails for inf and NaN too. */
+static inline void asi_window(asi_t *w, uint32_t p, const cs_real a_g[CS_AXES])
+{
+    cs_real vx = a_g[0] * ASI_Q_ONE, vy = a_g[1] * ASI_Q_ONE, vz = a_g[2] * ASI_Q_ONE;   /* exact */
+    if (cs_fabs(vx) + cs_fabs(vy) + cs_fabs(vz) <= w->qmax) {
+        asi_put(w, 0, p, asi_round(vx));
+        asi_put(w, 1, p, asi_round(vy));
+        asi_put(w, 2, p, asi_round(vz));
+    } else {
+        asi_push_odd(w, p, vx, vy, vz);
+    }
+}
+
+static inline void asi_advance(asi_t *w, uint32_t p)
+{
+    if (++p == w->n) {
+        p = 0;
+        w->lap += w->n;
+    }
+    w->pos = p;
+}
+
+static inline void asi_push(asi_t *w, const cs_real a_g[CS_AXES])
+{
+    uint32_t p = w->pos;
+    asi_window(w, p, a_g);
+    asi_advance(w, p);
+}
+
+static inline void asi_step(asi_t *w, const cs_real a_g[CS_AXES])
+{
+    uint32_t p = w->pos;
+    asi_window(w, p, a_g);
+    int32_t sx = w->sum[0], sy = w->sum[1], sz = w->sum[2];
+    cs_real rx = (cs_real)sx * w->inv[0], ry = (cs_real)sy * w->inv[1], rz = (cs_real)sz * w->inv[2];
+    cs_real r2 = rx * rx + ry * ry + rz * rz;
+    /* Compare on a product with 1/den (fast); the reported maximum is the
+     * exact division of the sums kept here. */
+    if (r2 > w->max2) {
+        w->max2 = r2;
+        w->max_index = w->lap + p;
+        w->max_sum[0] = sx;
+        w->max_sum[1] = sy;
+        w->max_sum[2] = sz;
+    }
+    asi_advance(w, p);
+}
 
 #endif

@@ -56,17 +56,25 @@ void cfc_init(cfc_t *f, const cfc_coef_t *c, cs_real x0);
  * take_sample repeats the last good sample). Inline: it is the hottest code
  * of the logger (once per axis per tick). Uses a1 = 2 a0 = 2 a2, true of
  * every J211 section. */
+static inline cs_real cfc_step_k(cfc_t *f, cs_real a0, cs_real b1, cs_real b2, cs_real x);
 static inline cs_real cfc_step(cfc_t *f, cs_real x)
 {
-    const cfc_coef_t *c = &f->c;
-    cs_real ax = c->a0 * x;
+    return cfc_step_k(f, f->c.a0, f->c.b1, f->c.b2, x);
+}
+
+/* cfc_step with f's coefficients a0, b1, b2 passed in: a caller running
+ * several channels of one design (the logger's axes) loads them once and
+ * keeps them in registers. */
+static inline cs_real cfc_step_k(cfc_t *f, cs_real a0, cs_real b1, cs_real b2, cs_real x)
+{
+    cs_real ax = a0 * x;
     cs_real w = ax + f->s1;
-    f->s1 = (ax + ax) + c->b1 * w + f->s2;
-    f->s2 = ax + c->b2 * w;
-    cs_real aw = c->a0 * w;
+    f->s1 = (ax + ax) + b1 * w + f->s2;
+    f->s2 = ax + b2 * w;
+    cs_real aw = a0 * w;
     cs_real y = aw + f->t1;
-    f->t1 = (aw + aw) + c->b1 * y + f->t2;
-    f->t2 = aw + c->b2 * y;
+    f->t1 = (aw + aw) + b1 * y + f->t2;
+    f->t2 = aw + b2 * y;
     return y;
 }
 

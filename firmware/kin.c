@@ -1,6 +1,5 @@
 /* kin.c - impact onset, delta-V, displacement and crush (see kin.h). */
 #include "kin.h"
-#include "cs_math.h"
 
 #define KMH_PER_MS ((cs_real)3.6)
 
@@ -208,7 +207,7 @@ static void update(kin_t *k, uint32_t n, cs_real a)
         separation(k, t, dv, close, pa <= k->cfg.onset_g);
 }
 
-int kin_step(kin_t *k, cs_real a)
+int kin_step_full(kin_t *k, cs_real a)
 {
     if (!cs_finite(a)) {
         a = k->a_prev;
@@ -219,19 +218,9 @@ int kin_step(kin_t *k, cs_real a)
     uint32_t n = k->n++;
     cs_real b = k->base;
     if (k->state == KIN_ARMED) {
-        cs_real e = a - b;
-        if (cs_fabs(e) <= k->cfg.learn_g) {
-            /* running mean for the first learn_n samples, then exponential */
-            if (k->learn_m < k->learn_n)
-                k->alpha = (cs_real)1 / (cs_real)++k->learn_m;
-            k->base = b + e * k->alpha;
-        }
-        if (--k->snap_left == 0) {
-            k->base_b = k->base_a;
-            k->base_a = k->base;
-            k->snap_left = k->snap_n;
-        }
-        if (cs_fabs(e) <= k->cfg.onset_g) {   /* quiet both ways: the usual tick */
+        cs_real e = a - b, ae = cs_fabs(e);
+        kin_learn(k, b, e, ae);
+        if (ae <= k->cfg.onset_g) {   /* quiet both ways */
             k->tr[0].quiet = k->tr[1].quiet = n;
             return KIN_ARMED;
         }

@@ -69,6 +69,7 @@
 
 #include <stdint.h>
 #include "cs_real.h"
+#include "cs_math.h"
 
 #define KIN_BASE_LAG_S 0.010   /* age of the zero level taken at the trigger: 10-20 ms */
 
@@ -147,13 +148,51 @@ void kin_config_default(kin_config_t *c, double fs_hz, cs_real v0_ms);
 int kin_init(kin_t *k, const kin_config_t *c, double fs_hz);
 
 /* One sample. Returns KIN_ARMED or KIN_EVENT (the tick that triggers
- * already returns KIN_EVENT; kin_t.r.triggered tells the first). */
-int kin_step(kin_t *k, cs_real a_g);
+ * already returns KIN_EVENT; kin_t.r.triggered tells the first). Inline:
+ * the usual armed tick (a quiet sample) is done here, every other one in
+ * kin.c. */
+static inline int kin_step(kin_t *k, cs_real a_g);
 
 /* The results so far (valid once r.triggered). */
 const kin_result_t *kin_result(const kin_t *k);
 
 /* Back to armed, keeping the sample count (the next event starts afresh). */
 void kin_rearm(kin_t *k);
+
+/* ---- inline implementation ----------------------------------------------- */
+
+int kin_step_full(kin_t *k, cs_real a_g);   /* any sample (kin.c) */
+
+/* Armed: learn the zero level from e = a - base (|e| = ae), and take the
+ * snapshots. */
+static inline void kin_learn(kin_t *k, cs_real b, cs_real e, cs_real ae)
+{
+    if (ae <= k->cfg.learn_g) {
+        /* running mean for the first learn_n samples, then exponential */
+        if (k->learn_m < k->learn_n)
+            k->alpha = (cs_real)1 / (cs_real)++k->learn_m;
+        k->base = b + e * k->alpha;
+    }
+    if (--k->snap_left == 0) {
+        k->base_b = k->base_a;
+        k->base_a = k->base;
+        k->snap_left = k->snap_n;
+    }
+}
+
+static inline int kin_step(kin_t *k, cs_real a)
+{
+    if (k->state == KIN_ARMED) {
+        cs_real b = k->base, e = a - b, ae = cs_fabs(e);
+        if (ae <= k->cfg.onset_g) {   /* quiet both ways (so finite): the usual tick */
+            uint32_t n = k->n++;
+            k->a_prev = a;
+            kin_learn(k, b, e, ae);
+            k->tr[0].quiet = k->tr[1].quiet = n;
+            return KIN_ARMED;
+        }
+    }
+    return kin_step_full(k, a);
+}
 
 #endif

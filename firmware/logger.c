@@ -54,7 +54,6 @@ int logger_init(logger_t *lg, const logger_cfg_t *c)
     for (int a = 0; a < CS_AXES; a++) {
         cfc_init(&lg->filt[a], &lg->coef, (cs_real)0);
         lg->last_good[a] = 0;
-        lg->f[a] = 0;
     }
     lg->range_g = c->range_g > 0 ? c->range_g : (cs_real)FLT_MAX;   /* 0 = no range check */
     lg->delay_s = (cs_real)cfc_delay_s(&lg->coef, fs);
@@ -75,7 +74,7 @@ int logger_init(logger_t *lg, const logger_cfg_t *c)
     lg->store_ok = 0;
     lg->pulse_n = 0;
     lg->pulse_decim = samples_of(fs, 1.0 / LOGGER_PULSE_HZ);
-    lg->pulse_phase = 0;
+    lg->pulse_left = 1;
     lg->fl_a = lg->fl_b = 0;
     lg->step = 0;
     lg->line_n = 0;
@@ -133,11 +132,12 @@ static void store_words(logger_t *lg, uint32_t from, uint32_t n, int sum)
     if (lg->store_ok && hal_store_write(lg->slot_offset + 4u * from, buf, 4u * n) != 0) lg->store_ok = 0;
 }
 
-static void pulse_sample(logger_t *lg)
+static void pulse_sample(logger_t *lg, cs_real fx)
 {
     if (!lg->store_ok || lg->pulse_n >= LOGGER_PULSE_MAX) return;
-    if (lg->pulse_phase++ % lg->pulse_decim) return;
-    cs_real q = lg->f[0] * (cs_real)(1.0 / LOGGER_PULSE_LSB_G);
+    if (--lg->pulse_left) return;   /* every pulse_decim-th sample from the trigger on */
+    lg->pulse_left = lg->pulse_decim;
+    cs_real q = fx * (cs_real)(1.0 / LOGGER_PULSE_LSB_G);
     int32_t v = q > (cs_real)32767 ? 32767 : q < (cs_real)-32767 ? -32767
               : (int32_t)(q + (q < 0 ? (cs_real)-0.5 : (cs_real)0.5));
     uint8_t b[2] = {(uint8_t)(uint16_t)v, (uint8_t)((uint16_t)v >> 8)};
@@ -253,7 +253,7 @@ static void start_event(logger_t *lg)
     lg->event_faults = 0;
     lg->quiet_n = lg->post_n = 0;
     lg->pulse_n = 0;
-    lg->pulse_phase = 0;
+    lg->pulse_left = 1;
     lg->fl_a = lg->fl_b = 0;
     asi_reset_max(&lg->asi);
     predict_reset(&lg->pred);   /* PREDICT HOOK */
@@ -417,95 +417,150 @@ static int report_step(logger_t *lg)
 
 /* ---- the tick ------------------------------------------------------------- */
 
-/* Check, substitute and filter one sample; 1 when any active axis is loud. */
-static int take_sample(logger_t *lg, const hal_sample_t *s)
+/* A faulty sample (HAL flags, or an axis beyond range, inf or NaN): the
+ * counts, and lg->last_good becomes the sample to filter (the good axes'
+ * new values, the last good ones of the others; once a fault is seen, the
+ * later axes of the sample are held as well). Rare: out of the hot path. */
+static __attribute__((noinline)) void faulty(logger_t *lg, const hal_sample_t *s)
 {
     uint32_t kinds = 0;
     if (s->flags & HAL_SAMPLE_MISSING) kinds |= LOGGER_FAULT_MISSING;
     if (s->flags & HAL_SAMPLE_OVERLOAD) kinds |= LOGGER_FAULT_OVERLOAD;
-    cs_real a[CS_AXES] = {0, 0, 0};
-    int loud = 0;
-    const cs_real range = lg->range_g, quiet = lg->cfg.quiet_g;
     for (int i = 0; i < lg->cfg.axes; i++) {
-        cs_real x = s->accel_g[i];
-        cs_real ax = x < 0 ? -x : x;
+        cs_real v = s->accel_g[i];
         uint32_t k = kinds;
-        if (!(ax <= range))   /* one compare: beyond range, inf and NaN all fail it */
-            k |= cs_finite(x) ? LOGGER_FAULT_RANGE : LOGGER_FAULT_NONFINITE;
-        if (k) {
-            x = lg->last_good[i];
+        if (!(cs_fabs(v) <= lg->range_g))   /* one compare: beyond range, inf and NaN all fail it */
+            k |= cs_finite(v) ? LOGGER_FAULT_RANGE : LOGGER_FAULT_NONFINITE;
+        if (k)
             kinds |= k;
-        } else {
-            lg->last_good[i] = x;
-        }
-        cs_real y = cfc_step(&lg->filt[i], x);
-        a[i] = lg->f[i] = y;
-        loud |= (y < 0 ? -y : y) >= quiet;
+        else
+            lg->last_good[i] = v;
     }
     if (kinds) {
         lg->faults++;
         lg->fault_kinds |= kinds;
         if (lg->state == LOGGER_IN_EVENT || lg->state == LOGGER_POST_EVENT) lg->event_faults++;
     }
-    lg->n++;
-    int was_armed = lg->state == LOGGER_ARMED;
-    kin_step(&lg->kin, a[0]);   /* also in REPORT: kin's sample count stays the logger's */
-    if (was_armed && kin_result(&lg->kin)->triggered) {
-        start_event(lg);
-        lg->state = LOGGER_IN_EVENT;
+}
+
+/* Check, substitute and filter the axes of one sample into f. Inline twice,
+ * for 1 and for 3 axes (unrolled; the coefficients loaded once). One test
+ * for the usual sample: the rounded sum of the magnitudes is at least the
+ * largest one, and fails for inf and NaN too; faulty() sorts out the rest. */
+static inline __attribute__((always_inline)) void filter_axes(logger_t *lg, const hal_sample_t *s, int axes,
+                                                              cs_real f[CS_AXES])
+{
+    cs_real x[CS_AXES], mag = 0;
+#pragma GCC unroll 3
+    for (int i = 0; i < axes; i++) {
+        x[i] = s->accel_g[i];
+        mag = i ? mag + cs_fabs(x[i]) : cs_fabs(x[i]);
     }
-    asi_step(&lg->asi, a);
-    if (lg->pred.m && (lg->state == LOGGER_IN_EVENT || lg->state == LOGGER_POST_EVENT))   /* PREDICT HOOK */
-        predict_step(&lg->pred, kin_result(&lg->kin), &lg->asi);
-    return loud;
+    if (__builtin_expect((s->flags & (HAL_SAMPLE_MISSING | HAL_SAMPLE_OVERLOAD)) || !(mag <= lg->range_g), 0)) {
+        faulty(lg, s);
+#pragma GCC unroll 3
+        for (int i = 0; i < axes; i++) x[i] = lg->last_good[i];
+    } else {
+#pragma GCC unroll 3
+        for (int i = 0; i < axes; i++) lg->last_good[i] = x[i];
+    }
+    const cs_real a0 = lg->coef.a0, b1 = lg->coef.b1, b2 = lg->coef.b2;
+#pragma GCC unroll 3
+    for (int i = 0; i < axes; i++) f[i] = cfc_step_k(&lg->filt[i], a0, b1, b2, x[i]);
+}
+
+/* Is any active axis loud (filtered |a| >= quiet_g)? In the pulse the x
+ * axis usually is: tested first. */
+static inline int loud_now(const logger_t *lg, const cs_real f[CS_AXES])
+{
+    const cs_real q = lg->cfg.quiet_g;
+    if (cs_fabs(f[0]) >= q) return 1;
+    return lg->cfg.axes == CS_AXES && (cs_fabs(f[1]) >= q || cs_fabs(f[2]) >= q);
+}
+
+/* One sample through the chain into f: filters, kinematics (also in REPORT:
+ * kin's sample count stays the logger's), the ASI window (its maximum only
+ * in the event: start_event resets it), the prediction. */
+static inline __attribute__((always_inline)) void take_sample(logger_t *lg, const hal_sample_t *s, cs_real f[CS_AXES])
+{
+    f[1] = f[2] = 0;
+    if (lg->cfg.axes == CS_AXES)
+        filter_axes(lg, s, CS_AXES, f);
+    else
+        filter_axes(lg, s, 1, f);
+    lg->n++;
+    int st = lg->state;
+    if (kin_step(&lg->kin, f[0]) != KIN_ARMED && st == LOGGER_ARMED && lg->kin.r.triggered) {
+        start_event(lg);
+        lg->state = st = LOGGER_IN_EVENT;
+    }
+    if (st == LOGGER_IN_EVENT || st == LOGGER_POST_EVENT) {
+        asi_step(&lg->asi, f);
+        if (lg->pred.m)   /* PREDICT HOOK */
+            predict_step(&lg->pred, kin_result(&lg->kin), &lg->asi);
+    } else {
+        asi_push(&lg->asi, f);
+    }
+}
+
+/* The event states' transitions; got = a sample came this tick. */
+static void event_tick(logger_t *lg, int got, const cs_real f[CS_AXES])
+{
+    if (got) pulse_sample(lg, f[0]);
+    if (!got) {
+        freeze(lg, LOGGER_END_SOURCE);
+        lg->state = LOGGER_REPORT;
+    } else if (lg->n - lg->event_start >= lg->max_event_n) {
+        freeze(lg, LOGGER_END_MAX_LENGTH);
+        lg->state = LOGGER_REPORT;
+    } else if (loud_now(lg, f)) {
+        lg->quiet_n = lg->post_n = 0;
+        lg->state = LOGGER_IN_EVENT;
+    } else if (lg->state == LOGGER_IN_EVENT) {
+        if (++lg->quiet_n >= lg->quiet_need) {
+            lg->state = LOGGER_POST_EVENT;
+            lg->post_n = 0;
+        }
+    } else if (++lg->post_n >= lg->post_need) {
+        freeze(lg, LOGGER_END_QUIET);
+        lg->state = LOGGER_REPORT;
+    }
+}
+
+static void report_tick(logger_t *lg)
+{
+    if (report_step(lg)) {
+        if (lg->ended || !lg->cfg.rearm) {
+            lg->state = LOGGER_DONE;
+        } else {
+            kin_rearm(&lg->kin);
+            lg->state = LOGGER_ARMED;
+        }
+    }
+}
+
+/* The source has ended: close what is open. */
+static __attribute__((noinline)) int end_tick(logger_t *lg)
+{
+    static const cs_real none[CS_AXES];
+    lg->ended = 1;
+    if (lg->state == LOGGER_ARMED) lg->state = LOGGER_DONE;
+    else if (lg->state == LOGGER_REPORT) report_tick(lg);
+    else if (lg->state != LOGGER_DONE) event_tick(lg, 0, none);
+    return lg->state;
 }
 
 int logger_tick(logger_t *lg)
 {
     if (lg->state == LOGGER_DONE) return LOGGER_DONE;
     hal_sample_t s;
-    int got = !lg->ended && hal_sample_read(&s);
-    if (!got) lg->ended = 1;
-    int loud = got ? take_sample(lg, &s) : 0;
-    switch (lg->state) {
-    case LOGGER_ARMED:
-        if (!got) lg->state = LOGGER_DONE;
-        break;
-    case LOGGER_IN_EVENT:
-    case LOGGER_POST_EVENT:
-        if (got) pulse_sample(lg);
-        if (!got) {
-            freeze(lg, LOGGER_END_SOURCE);
-            lg->state = LOGGER_REPORT;
-        } else if (lg->n - lg->event_start >= lg->max_event_n) {
-            freeze(lg, LOGGER_END_MAX_LENGTH);
-            lg->state = LOGGER_REPORT;
-        } else if (loud) {
-            lg->quiet_n = lg->post_n = 0;
-            lg->state = LOGGER_IN_EVENT;
-        } else if (lg->state == LOGGER_IN_EVENT) {
-            if (++lg->quiet_n >= lg->quiet_need) {
-                lg->state = LOGGER_POST_EVENT;
-                lg->post_n = 0;
-            }
-        } else if (++lg->post_n >= lg->post_need) {
-            freeze(lg, LOGGER_END_QUIET);
-            lg->state = LOGGER_REPORT;
-        }
-        break;
-    case LOGGER_REPORT:
-        if (report_step(lg)) {
-            if (lg->ended || !lg->cfg.rearm) {
-                lg->state = LOGGER_DONE;
-            } else {
-                kin_rearm(&lg->kin);
-                lg->state = LOGGER_ARMED;
-            }
-        }
-        break;
-    default:
-        break;
-    }
+    if (lg->ended || !hal_sample_read(&s)) return end_tick(lg);
+    cs_real f[CS_AXES];   /* the filtered sample */
+    take_sample(lg, &s, f);
+    int st = lg->state;
+    if (st == LOGGER_ARMED) return st;
+    if (st == LOGGER_REPORT) report_tick(lg);
+    else event_tick(lg, 1, f);
     return lg->state;
 }
 

@@ -158,13 +158,11 @@ typedef struct {
     int state;
     int ended;                   /* the source has ended */
     uint32_t n;                  /* samples consumed */
+    /* What every tick touches comes first (short offsets on the M4F); the
+     * ASI window's slots (the end of asi_t) and the report state after. */
     cfc_coef_t coef;
     cfc_t filt[CS_AXES];
-    asi_t asi;
-    kin_t kin;
-    predict_t pred;              /* PREDICT HOOK (target issue): the on-logger prediction */
     cs_real last_good[CS_AXES];
-    cs_real f[CS_AXES];          /* latest filtered sample */
     cs_real delay_s;
     cs_real range_g;             /* full scale in use (FLT_MAX: none) */
     uint32_t faults, fault_kinds, event_faults;
@@ -173,9 +171,12 @@ typedef struct {
     uint32_t seq;                /* events so far */
     uint32_t slot_offset;        /* store offset of this event's slot */
     int store_ok;
-    uint32_t pulse_n, pulse_decim, pulse_phase;
+    uint32_t pulse_n, pulse_decim, pulse_left;  /* pulse_left: samples to the next pulse sample */
     uint32_t fl_a, fl_b;         /* Fletcher-32 running sums */
     uint32_t step;               /* REPORT progress */
+    kin_t kin;
+    asi_t asi;
+    predict_t pred;              /* PREDICT HOOK (target issue): the on-logger prediction */
     /* Snapshot taken in the tick that closes the event (copies only); the
      * report is built from it over the next REPORT ticks, while the filters
      * and windows keep running on new samples. */

@@ -47,7 +47,7 @@ static double brute_sum(const double *hist, long k, long n)
     double s = 0;
     for (long i = k - n + 1; i <= k; i++)
         if (i >= 0)
-            s += (double)lrint(hist[i] * 65536.0);
+            s += (double)lrint(hist[i] * 1024.0);   /* counts of 2^-10 g */
     return s;
 }
 
@@ -108,8 +108,8 @@ static void analytic_pulses(void)
         double asi = sqrt(pow(mx / 12, 2) + pow(my / 9, 2) + pow(mz / 10, 2));
         worst_asi = fmax(worst_asi, fabs(asi_now(&w) - asi));
         best = fmax(best, asi);
-        double ex = fabs(asi_mean_g(&w, 0) * w.n * 65536.0 - brute_sum(hx, k, w.n)) +
-                    fabs(asi_mean_g(&w, 1) * w.n * 65536.0 - brute_sum(hy, k, w.n));
+        double ex = fabs(asi_mean_g(&w, 0) * w.n * 1024.0 - brute_sum(hx, k, w.n)) +
+                    fabs(asi_mean_g(&w, 1) * w.n * 1024.0 - brute_sum(hy, k, w.n));
         worst_exact = fmax(worst_exact, ex);
     }
     /* midpoint rule on a 50 ms window at 10 kHz: O(dt^2) below 1e-4 g */
@@ -147,8 +147,12 @@ static void rates_and_faults(void)
     asi_step(&w, a);
     asi_step(&w, bad);
     CHECK(w.faults == 2 && w.clamped == 1, "NaN and inf counted as faults, 1e9 g clamped");
-    CHECK(w.sum[0] == 2 * 3 * 65536, "a faulty sample repeats the previous one");
-    CHECK(w.sum[2] == (int64_t)32767 * 65536, "clamped at 32767 g");
+    CHECK(w.sum[0] == 2 * 3 * 1024, "a faulty sample repeats the previous one");
+    /* saturation: 500 samples of it must still sum below 2^31 */
+    CHECK(w.sum[2] == 2147483647 / 500, "clamped at (2^31 - 1) / 500 counts = 4194 g");
+    for (int i = 0; i < 600; i++)
+        asi_step(&w, bad);
+    CHECK(w.sum[2] == 500 * (2147483647 / 500) && w.sum[2] > 0, "a window full of saturated samples: no overflow");
     CHECK(strcmp(asi_class(1.0), "A") == 0 && strcmp(asi_class(1.01), "B") == 0 &&
           strcmp(asi_class(1.4), "B") == 0 && strcmp(asi_class(1.9), "C") == 0 &&
           strcmp(asi_class(1.91), "above C") == 0, "EN 1317-2 classes A <= 1, B <= 1.4, C <= 1.9");

@@ -41,13 +41,13 @@ int main(void)
             for (int k = 0; k < 3; k++) {
                 int64_t s = 0;
                 for (int j = 0; j < N; j++)
-                    s += (int64_t)lrintf(hist[k][j] * 65536.0f);
+                    s += (int64_t)lrintf(hist[k][j] * 1024.0f);   /* counts of 2^-10 g */
                 mismatches += s != w.sum[k];
             }
         }
     }
     CHECK(mismatches == 0, "window sums = brute-force quantised sums throughout (%ld off)", mismatches);
-    CHECK(w.count == (uint64_t)total, "36 M samples seen");
+    CHECK(asi_count(&w) == (uint64_t)total, "36 M samples seen");
     double want = 0;
     for (int j = 0; j < N; j++)
         want += hist[0][j];

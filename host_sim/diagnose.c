@@ -82,8 +82,8 @@ static void sentence(diag_result_t *r, const diag_pulse_t *p)
                          r->after.rmse_accel_g, c->delta_ic, r->n_eff);
         if (!r->complete && n > 0 && (size_t)n < sizeof r->explanation)
             snprintf(r->explanation + n, sizeof r->explanation - (size_t)n,
-                     "; it explains %.0f%% of the residual above the noise (%.2f g): incomplete",
-                     100 * r->excess_explained, r->sigma_g);
+                     "; below %.0f Hz it explains %.0f%% of the residual's excess over the noise (%.3f g "
+                     "there): incomplete", DIAG_SPLIT_HZ, 100 * r->excess_explained, r->noise_low_g);
     } else if (!strcmp(r->finding, "none")) {
         snprintf(r->explanation, sizeof r->explanation,
                  "the base model explains the record to within its noise: residual below %.0f Hz %.3f g rms "
@@ -212,9 +212,17 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
         r->finding = c->effect;
         r->augmented = c->model;
         diag_simulate(&r->augmented, p, &r->sim_aug);
-        double excess = ssr0 - (double)n * r->sigma_g * r->sigma_g;
-        r->excess_explained = excess > 0 ? fmin(1, (ssr0 - c->ssr) / excess) : 1;
-        r->complete = c->rmse_g <= DIAG_NOISE_FACTOR * r->sigma_g;
+        /* complete: what is left is noise in the whole band and below
+         * DIAG_SPLIT_HZ; the share explained is counted in that band, where
+         * ringing does not swamp the excess */
+        double *ra3 = ra2, s3 = 0;
+        for (size_t j = 0; j < n; j++) ra3[j] = r->sim_aug.a_g[j] - p->a_g[j];
+        if (diag_lowpass(ra3, n, (size_t)lround(1 / (p->dt_s * DIAG_SPLIT_HZ)) | 1, lo)) goto fail;
+        for (size_t j = 0; j < n; j++) s3 += lo[j] * lo[j];
+        double low_aug = sqrt(s3 / (double)n), nl2 = r->noise_low_g * r->noise_low_g;
+        double excess = r->rms_low_g * r->rms_low_g - nl2;
+        r->excess_explained = excess > 0 ? fmax(0, fmin(1, (r->rms_low_g * r->rms_low_g - low_aug * low_aug) / excess)) : 1;
+        r->complete = c->rmse_g <= DIAG_NOISE_FACTOR * r->sigma_g && low_aug <= DIAG_LOW_FACTOR * r->noise_low_g;
     } else {
         r->augmented = r->base;
         diag_simulate(&r->augmented, p, &r->sim_aug);

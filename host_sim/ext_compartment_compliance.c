@@ -39,10 +39,10 @@ const model_kind_t model_compartment_compliance = {
 
 static int start(int i, double mass_kg, double dmax_m, double *ext)
 {
-    static const double f[] = {25, 50, 90};
+    static const double f[] = {20, 35, 55, 75, 100};
     (void)dmax_m;
-    if (i < 3) { ext[0] = 0.7 * mass_kg; ext[1] = f[i]; }
-    return 3;
+    if (i < 5) { ext[0] = 0.75 * mass_kg; ext[1] = f[i]; }
+    return 5;
 }
 
 const ext_t ext_compartment_compliance = {&model_compartment_compliance, EXT_CONTACT, start, NULL, 0};

@@ -44,15 +44,25 @@ void cfc_init(cfc_t *f, const cfc_coef_t *c, cs_real x0)
     /* Steady state of the stored (rounded) coefficients, so that a constant
      * input x0 continues without a transient: each section's output is
      * g x0 with g its DC gain, and the states are what the recursion of
-     * cfc_step holds then. */
+     * cfc_cascade holds then. */
     cs_real g = (c->a0 + c->a1 + c->a2) / ((cs_real)1 - c->b1 - c->b2);
     cs_real w = x0 * g, y = w * g;
     cs_real ax = c->a0 * x0, aw = c->a0 * w;
     f->c = *c;
-    f->s2 = ax + c->b2 * w;
-    f->s1 = (ax + ax) + c->b1 * w + f->s2;
-    f->t2 = aw + c->b2 * y;
-    f->t1 = (aw + aw) + c->b1 * y + f->t2;
+    f->z[1] = ax + c->b2 * w;
+    f->z[0] = (ax + ax) + c->b1 * w + f->z[1];
+    f->z[3] = aw + c->b2 * y;
+    f->z[2] = (aw + aw) + c->b1 * y + f->z[3];
+}
+
+void cfc_bank_init(cfc_bank_t *b, const cfc_coef_t *c, cs_real x0)
+{
+    cfc_t f;
+    cfc_init(&f, c, x0);
+    b->c = *c;
+    for (int i = 0; i < CS_AXES; i++)
+        for (int j = 0; j < 4; j++)
+            b->z[i][j] = f.z[j];
 }
 
 double cfc_delay_s(const cfc_coef_t *c, double fs_hz)

@@ -18,6 +18,7 @@
 #define CFC_H
 
 #include "cs_real.h"
+#include "cs_config.h"
 
 enum { CFC_SAE = 0, CFC_ISO6487 = 1 };
 
@@ -36,9 +37,16 @@ typedef struct {
  * as small as direct form I's for these pole radii, see tests/test_cfc_f32). */
 typedef struct {
     cfc_coef_t c;
-    cs_real s1, s2;   /* first section */
-    cs_real t1, t2;   /* second section */
+    cs_real z[4];     /* s1, s2 of the first section, t1, t2 of the second */
 } cfc_t;
+
+/* CS_AXES channels of one design (a logger's axes): the coefficients once,
+ * the states side by side, so that on the M4F all twelve move with one
+ * VLDM and one VSTM. */
+typedef struct {
+    cfc_coef_t c;
+    cs_real z[CS_AXES][4];
+} cfc_bank_t;
 
 /* Design class cfc (60, 180, 600, 1000) at fs_hz. Returns 0, or -1 when the
  * class is unknown or fs_hz < 10 * cfc (c untouched). */
@@ -56,26 +64,66 @@ void cfc_init(cfc_t *f, const cfc_coef_t *c, cs_real x0);
  * take_sample repeats the last good sample). Inline: it is the hottest code
  * of the logger (once per axis per tick). Uses a1 = 2 a0 = 2 a2, true of
  * every J211 section. */
-static inline cs_real cfc_step_k(cfc_t *f, cs_real a0, cs_real b1, cs_real b2, cs_real x);
+static inline cs_real cfc_cascade(cs_real a0, cs_real b1, cs_real b2, cs_real x, cs_real z[4]);
 static inline cs_real cfc_step(cfc_t *f, cs_real x)
 {
-    return cfc_step_k(f, f->c.a0, f->c.b1, f->c.b2, x);
+    return cfc_cascade(f->c.a0, f->c.b1, f->c.b2, x, f->z);
 }
 
-/* cfc_step with f's coefficients a0, b1, b2 passed in: a caller running
- * several channels of one design (the logger's axes) loads them once and
- * keeps them in registers. */
-static inline cs_real cfc_step_k(cfc_t *f, cs_real a0, cs_real b1, cs_real b2, cs_real x)
+/* Start a bank at rest on level x0, every channel (as cfc_init). */
+void cfc_bank_init(cfc_bank_t *b, const cfc_coef_t *c, cs_real x0);
+
+/* Filter one sample of channels 0 .. n-1 (n = 1 or CS_AXES): x in, y out.
+ * The same arithmetic as cfc_step, channel by channel. */
+static inline void cfc_bank_step(cfc_bank_t *b, int n, const cs_real *x, cs_real *y);
+
+/* The cascade on coefficients a0, b1, b2 and states z (the only copy of the
+ * arithmetic; a caller with several channels passes the coefficients in
+ * registers). */
+static inline cs_real cfc_cascade(cs_real a0, cs_real b1, cs_real b2, cs_real x, cs_real z[4])
 {
     cs_real ax = a0 * x;
-    cs_real w = ax + f->s1;
-    f->s1 = (ax + ax) + b1 * w + f->s2;
-    f->s2 = ax + b2 * w;
+    cs_real w = ax + z[0];
+    z[0] = (ax + ax) + b1 * w + z[1];
+    z[1] = ax + b2 * w;
     cs_real aw = a0 * w;
-    cs_real y = aw + f->t1;
-    f->t1 = (aw + aw) + b1 * y + f->t2;
-    f->t2 = aw + b2 * y;
+    cs_real y = aw + z[2];
+    z[2] = (aw + aw) + b1 * y + z[3];
+    z[3] = aw + b2 * y;
     return y;
+}
+
+static inline void cfc_bank_step(cfc_bank_t *b, int n, const cs_real *x, cs_real *y)
+{
+    const cs_real a0 = b->c.a0, b1 = b->c.b1, b2 = b->c.b2;
+#if defined(__ARM_FP) && !defined(CS_REAL_DOUBLE) && CS_AXES == 3
+    if (n == 3) {
+        /* The twelve states in s16-s27 by one VLDM, back by one VSTM (the
+         * compiler would load and store them one by one). */
+        register float r0 __asm__("s16"), r1 __asm__("s17"), r2 __asm__("s18"), r3 __asm__("s19"),
+            r4 __asm__("s20"), r5 __asm__("s21"), r6 __asm__("s22"), r7 __asm__("s23"),
+            r8 __asm__("s24"), r9 __asm__("s25"), r10 __asm__("s26"), r11 __asm__("s27");
+        __asm__("vldmia %12, {s16-s27}"
+                : "=t"(r0), "=t"(r1), "=t"(r2), "=t"(r3), "=t"(r4), "=t"(r5),
+                  "=t"(r6), "=t"(r7), "=t"(r8), "=t"(r9), "=t"(r10), "=t"(r11)
+                : "r"(&b->z[0][0]), "m"(b->z));
+        float z[12] = {r0, r1, r2, r3, r4, r5, r6, r7, r8, r9, r10, r11};
+        y[0] = cfc_cascade(a0, b1, b2, x[0], z);
+        y[1] = cfc_cascade(a0, b1, b2, x[1], z + 4);
+        y[2] = cfc_cascade(a0, b1, b2, x[2], z + 8);
+        register float o0 __asm__("s16") = z[0], o1 __asm__("s17") = z[1], o2 __asm__("s18") = z[2],
+            o3 __asm__("s19") = z[3], o4 __asm__("s20") = z[4], o5 __asm__("s21") = z[5],
+            o6 __asm__("s22") = z[6], o7 __asm__("s23") = z[7], o8 __asm__("s24") = z[8],
+            o9 __asm__("s25") = z[9], o10 __asm__("s26") = z[10], o11 __asm__("s27") = z[11];
+        __asm__("vstmia %13, {s16-s27}"
+                : "=m"(b->z)
+                : "t"(o0), "t"(o1), "t"(o2), "t"(o3), "t"(o4), "t"(o5),
+                  "t"(o6), "t"(o7), "t"(o8), "t"(o9), "t"(o10), "t"(o11), "r"(&b->z[0][0]));
+        return;
+    }
+#endif
+    for (int i = 0; i < n; i++)
+        y[i] = cfc_cascade(a0, b1, b2, x[i], b->z[i]);
 }
 
 /* Low-frequency group delay of the causal cascade, in seconds. */

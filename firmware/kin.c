@@ -1,7 +1,7 @@
 /* kin.c - impact onset, delta-V, displacement and crush (see kin.h). */
 #include "kin.h"
 
-#define KMH_PER_MS ((cs_real)3.6)
+#define KMH_PER_MS KIN_KMH_PER_MS
 
 static uint32_t samples(double fs_hz, double s)
 {
@@ -139,7 +139,7 @@ static int armed(kin_t *k, uint32_t n, cs_real ap, cs_real a, cs_real e)
 
 /* Separation: the first of sep_n consecutive quiet samples (after maximum
  * crush where crush is known); delta-V and rebound are taken there. */
-static void separation(kin_t *k, cs_real t, cs_real dv, cs_real close, int quiet)
+void kin_separation(kin_t *k, cs_real t, cs_real dv, cs_real close, int quiet)
 {
     kin_result_t *r = &k->r;
     if (!quiet) {
@@ -156,55 +156,6 @@ static void separation(kin_t *k, cs_real t, cs_real dv, cs_real close, int quiet
     }
     r->delta_v_kmh = cs_fabs(dv) * KMH_PER_MS;
     r->rebound_kmh = r->crush_known ? close * KMH_PER_MS : (cs_real)0;
-}
-
-/* After the trigger: results of sample n from the sums (already including
- * n). Straight-line while the vehicle closes in: the worst-case tick. */
-static void update(kin_t *k, uint32_t n, cs_real a)
-{
-    kin_result_t *r = &k->r;
-    const cs_real p = k->p, v0 = k->cfg.v0_ms;
-    const cs_real t = (cs_real)(n - r->onset_index) * k->dt;
-    const cs_real dv = k->sv * k->kv, dx = k->sx * k->kx;
-    const cs_real pa = p * a;
-    r->t_s = t;
-    r->dv_ms = dv;
-    r->dx_m = dx;
-    if (pa > k->ppeak) {
-        k->ppeak = pa;
-        r->peak_g = a;
-        r->t_peak_s = t;
-    }
-    if (!r->crush_known) {
-        if (!r->separated)
-            separation(k, t, dv, 0, pa <= k->cfg.onset_g);
-        return;
-    }
-    const cs_real close = v0 - p * dv, crush = v0 * t - p * dx;
-    r->crush_m = crush;
-    if (crush > r->max_crush_m) {       /* still (or again) compressing */
-        r->max_crush_m = crush;
-        r->t_max_crush_s = t;
-        r->crush_done = 0;
-    }
-    if (!r->crush_done) {
-        if (close <= 0) {
-            /* closing velocity zero between the two samples */
-            cs_real cp = k->close_prev;
-            if (cp > 0)
-                r->t_max_crush_s = t - k->dt + k->dt * (cp / (cp - close));
-            r->crush_done = 1;
-        }
-        k->close_prev = close;
-        if (!r->separated) {
-            r->delta_v_kmh = cs_fabs(dv) * KMH_PER_MS;
-            r->rebound_kmh = close * KMH_PER_MS;
-        }
-        return;
-    }
-    k->close_prev = close;
-    if (!r->separated)
-        separation(k, t, dv, close, pa <= k->cfg.onset_g);
 }
 
 int kin_step_full(kin_t *k, cs_real a)
@@ -227,11 +178,9 @@ int kin_step_full(kin_t *k, cs_real a)
         if (!armed(k, n, ap, a, e))
             return KIN_ARMED;
     } else {
-        cs_real sv = k->sv + ((ap + a) - (b + b));
-        k->sx += k->sv + sv;
-        k->sv = sv;
+        kin_sums(k, ap, a, b);
     }
-    update(k, n, a - k->base);
+    kin_update(k, n, a - k->base);
     return KIN_EVENT;
 }
 

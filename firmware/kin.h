@@ -149,8 +149,8 @@ int kin_init(kin_t *k, const kin_config_t *c, double fs_hz);
 
 /* One sample. Returns KIN_ARMED or KIN_EVENT (the tick that triggers
  * already returns KIN_EVENT; kin_t.r.triggered tells the first). Inline:
- * the usual armed tick (a quiet sample) is done here, every other one in
- * kin.c. */
+ * the usual armed tick (a quiet sample) and the event ticks are done here,
+ * the others (trigger search, faults) in kin.c. */
 static inline int kin_step(kin_t *k, cs_real a_g);
 
 /* The results so far (valid once r.triggered). */
@@ -161,7 +161,68 @@ void kin_rearm(kin_t *k);
 
 /* ---- inline implementation ----------------------------------------------- */
 
+#define KIN_KMH_PER_MS ((cs_real)3.6)
+
 int kin_step_full(kin_t *k, cs_real a_g);   /* any sample (kin.c) */
+void kin_separation(kin_t *k, cs_real t, cs_real dv, cs_real close, int quiet);   /* kin.c */
+
+/* In event: the sums with sample a (previous ap, zero level b). */
+static inline void kin_sums(kin_t *k, cs_real ap, cs_real a, cs_real b)
+{
+    cs_real sv = k->sv + ((ap + a) - (b + b));
+    k->sx += k->sv + sv;
+    k->sv = sv;
+}
+
+/* After the trigger: results of sample n from the sums (already including
+ * n). Straight-line while the vehicle closes in: the worst-case tick. */
+static inline void kin_update(kin_t *k, uint32_t n, cs_real a)
+{
+    kin_result_t *r = &k->r;
+    const cs_real p = k->p, v0 = k->cfg.v0_ms;
+    const cs_real t = (cs_real)(n - r->onset_index) * k->dt;
+    const cs_real dv = k->sv * k->kv, dx = k->sx * k->kx;
+    const cs_real pa = p * a;
+    r->t_s = t;
+    r->dv_ms = dv;
+    r->dx_m = dx;
+    if (pa > k->ppeak) {
+        k->ppeak = pa;
+        r->peak_g = a;
+        r->t_peak_s = t;
+    }
+    if (!r->crush_known) {
+        if (!r->separated)
+            kin_separation(k, t, dv, 0, pa <= k->cfg.onset_g);
+        return;
+    }
+    const cs_real close = v0 - p * dv, crush = v0 * t - p * dx;
+    r->crush_m = crush;
+    if (crush > r->max_crush_m) {       /* still (or again) compressing */
+        r->max_crush_m = crush;
+        r->t_max_crush_s = t;
+        r->crush_done = 0;
+    }
+    if (!r->crush_done) {
+        if (close <= 0) {
+            /* closing velocity zero between the two samples */
+            cs_real cp = k->close_prev;
+            if (cp > 0)
+                r->t_max_crush_s = t - k->dt + k->dt * (cp / (cp - close));
+            r->crush_done = 1;
+        }
+        k->close_prev = close;
+        if (!r->separated) {
+            r->delta_v_kmh = cs_fabs(dv) * KIN_KMH_PER_MS;
+            r->rebound_kmh = close * KIN_KMH_PER_MS;
+        }
+        return;
+    }
+    k->close_prev = close;
+    if (!r->separated)
+        kin_separation(k, t, dv, close, pa <= k->cfg.onset_g);
+}
+
 
 /* Armed: learn the zero level from e = a - base (|e| = ae), and take the
  * snapshots. */
@@ -191,6 +252,13 @@ static inline int kin_step(kin_t *k, cs_real a)
             k->tr[0].quiet = k->tr[1].quiet = n;
             return KIN_ARMED;
         }
+    } else if (cs_finite(a)) {   /* in event: every tick of the pulse */
+        cs_real ap = k->a_prev, b = k->base;
+        uint32_t n = k->n++;
+        k->a_prev = a;
+        kin_sums(k, ap, a, b);
+        kin_update(k, n, a - b);
+        return KIN_EVENT;
     }
     return kin_step_full(k, a);
 }

@@ -51,10 +51,8 @@ int logger_init(logger_t *lg, const logger_cfg_t *c)
     if (cfc_design(&lg->coef, c->cfc, fs, CFC_SAE) != 0) return -1;
     if (asi_init(&lg->asi, fs) != 0) return -1;
     if (kin_init(&lg->kin, &lg->cfg.kin, fs) != 0) return -1;
-    for (int a = 0; a < CS_AXES; a++) {
-        cfc_init(&lg->filt[a], &lg->coef, (cs_real)0);
-        lg->last_good[a] = 0;
-    }
+    cfc_bank_init(&lg->filt, &lg->coef, (cs_real)0);
+    for (int a = 0; a < CS_AXES; a++) lg->last_good[a] = 0;
     lg->range_g = c->range_g > 0 ? c->range_g : (cs_real)FLT_MAX;   /* 0 = no range check */
     lg->delay_s = (cs_real)cfc_delay_s(&lg->coef, fs);
     lg->t_base = c->t0_s - (double)lg->delay_s;
@@ -132,11 +130,9 @@ static void store_words(logger_t *lg, uint32_t from, uint32_t n, int sum)
     if (lg->store_ok && hal_store_write(lg->slot_offset + 4u * from, buf, 4u * n) != 0) lg->store_ok = 0;
 }
 
-static void pulse_sample(logger_t *lg, cs_real fx)
+/* The pulse sample fx (every pulse_decim-th tick of the event). */
+static __attribute__((noinline)) void pulse_write(logger_t *lg, cs_real fx)
 {
-    if (!lg->store_ok || lg->pulse_n >= LOGGER_PULSE_MAX) return;
-    if (--lg->pulse_left) return;   /* every pulse_decim-th sample from the trigger on */
-    lg->pulse_left = lg->pulse_decim;
     cs_real q = fx * (cs_real)(1.0 / LOGGER_PULSE_LSB_G);
     int32_t v = q > (cs_real)32767 ? 32767 : q < (cs_real)-32767 ? -32767
               : (int32_t)(q + (q < 0 ? (cs_real)-0.5 : (cs_real)0.5));
@@ -145,6 +141,16 @@ static void pulse_sample(logger_t *lg, cs_real fx)
     uint32_t off = lg->slot_offset + 4u * LOGGER_REC_WORDS + 2u * lg->pulse_n;
     if (hal_store_write(off, b, 2) != 0) lg->store_ok = 0;
     else lg->pulse_n++;
+}
+
+/* Every pulse_decim-th sample from the trigger on, while the store takes
+ * them (once it fails or the slot is full it stays so for the event: the
+ * count-down may run on). */
+static inline void pulse_sample(logger_t *lg, cs_real fx)
+{
+    if (--lg->pulse_left) return;
+    lg->pulse_left = lg->pulse_decim;
+    if (lg->store_ok && lg->pulse_n < LOGGER_PULSE_MAX) pulse_write(lg, fx);
 }
 
 /* ---- console text without stdio ------------------------------------------ */
@@ -444,7 +450,7 @@ static __attribute__((noinline)) void faulty(logger_t *lg, const hal_sample_t *s
 }
 
 /* Check, substitute and filter the axes of one sample into f. Inline twice,
- * for 1 and for 3 axes (unrolled; the coefficients loaded once). One test
+ * for 1 and for 3 axes. One test
  * for the usual sample: the rounded sum of the magnitudes is at least the
  * largest one, and fails for inf and NaN too; faulty() sorts out the rest. */
 static inline __attribute__((always_inline)) void filter_axes(logger_t *lg, const hal_sample_t *s, int axes,
@@ -464,9 +470,7 @@ static inline __attribute__((always_inline)) void filter_axes(logger_t *lg, cons
 #pragma GCC unroll 3
         for (int i = 0; i < axes; i++) lg->last_good[i] = x[i];
     }
-    const cs_real a0 = lg->coef.a0, b1 = lg->coef.b1, b2 = lg->coef.b2;
-#pragma GCC unroll 3
-    for (int i = 0; i < axes; i++) f[i] = cfc_step_k(&lg->filt[i], a0, b1, b2, x[i]);
+    cfc_bank_step(&lg->filt, axes, x, f);
 }
 
 /* Is any active axis loud (filtered |a| >= quiet_g)? In the pulse the x

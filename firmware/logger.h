@@ -161,7 +161,7 @@ typedef struct {
     /* What every tick touches comes first (short offsets on the M4F); the
      * ASI window's slots (the end of asi_t) and the report state after. */
     cfc_coef_t coef;
-    cfc_t filt[CS_AXES];
+    cfc_bank_t filt;             /* the axes' CFC filters */
     cs_real last_good[CS_AXES];
     cs_real delay_s;
     cs_real range_g;             /* full scale in use (FLT_MAX: none) */

@@ -65,5 +65,39 @@ int main(void)
                       k->params[j].flags == model_pwlpm.params[j].flags,
                   "%s: parameter %d matches pwlpm's %s", k->name, j, model_pwlpm.params[j].name);
     }
+    /* extensions against closed forms, through the diagnosis's own
+     * simulation (firmware integrator + CFC 60): a vehicle whose crush law is
+     * negligible (k, c at their floors) on a 0.2 s grid at 10 kHz */
+    {
+        enum { NS = 2000 };
+        static double a0[NS], v0[NS], x0[NS];
+        diag_pulse_t p;
+        memset(&p, 0, sizeof p);
+        p.n = NS;
+        p.dt_s = 1e-4;
+        p.a_g = a0; p.v_ms = v0; p.x_m = x0;
+        p.mass_kg = 1500;
+        p.v0_ms = 15;
+        model_t m;
+        memset(&m, 0, sizeof m);
+        m.kind = model_kind("braking_friction");
+        CHECK(m.kind != NULL, "braking_friction is a registered kind");
+        if (m.kind) {
+            double base[EXT_N_BASE] = {1500, 54, 10, 10, 10, 10, 0.2, 0.5, 1, 1, 1, 1, 1, 3, 8, 54, 0};
+            for (int j = 0; j < EXT_N_BASE; j++) m.p[j] = base[j];
+            m.p[EXT_N_BASE] = 0.5;
+            diag_sim_t s;
+            CHECK(diag_sim_alloc(&s, NS) == 0 && diag_simulate(&m, &p, &s) == 0, "simulate braking_friction");
+            /* mu = 0.5: a = -0.5 g while moving, v(t) = v0 - 0.5 g t */
+            CHECK_NEAR(s.a_g[1000], -0.5, 0.003, "friction deceleration at 0.1 s (g)");
+            CHECK_NEAR(s.v_ms[1000], 15 - 0.5 * CS_G * 0.1, 0.01, "friction velocity at 0.1 s (m/s)");
+            m.kind = model_kind("sensor_offset");
+            m.p[EXT_N_BASE] = 1.25;
+            CHECK(diag_simulate(&m, &p, &s) == 0, "simulate sensor_offset");
+            /* the crush force of the floor values is ~1e-3 g: the sensor reads the offset */
+            CHECK_NEAR(s.a_g[1000], 1.25, 0.003, "offset read at 0.1 s (g)");
+            diag_sim_free(&s);
+        }
+    }
     return check_done("test_diagnose");
 }

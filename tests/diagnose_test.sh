@@ -27,6 +27,27 @@ grep -q '"finding": "sensor_offset"' "$tmp/j" && pass || flunk "case 35 (offset 
 [ -s "$tmp/rep/index.html" ] && [ -s "$tmp/rep/residual.svg" ] && pass || flunk "report files"
 if $bin simulate "$tmp/out/augmented.model" >/dev/null 2>"$tmp/err"; then pass; else flunk "simulate augmented.model: $(cat "$tmp/err")"; fi
 
+# the core against the generator's independent truth (RK4 at 1 us, own force
+# laws): noise-free control 3 refits to the quantisation floor (16 bits over
+# +-100 g: 0.003 g steps) and is called none; noise-free hysteresis case 17 is
+# found and refitted within 0.5% of its peak (the generator clamps the
+# unloading spring at zero before adding damping, the core after)
+for c in 3 17; do
+    line=$(build/crashsynth --clean $c "$tmp/clean$c.csv")
+    m=$(grep '^mass_kg' "$tmp/clean$c.csv.truth" | cut -d' ' -f3); v=$(grep '^v0_kmh' "$tmp/clean$c.csv.truth" | cut -d' ' -f3)
+    $bin diagnose "$tmp/clean$c.csv" --mass "$m" --v0 "$v" --json > "$tmp/jc" 2>/dev/null
+    r=$(sed -n 's/.*"fit_before": {"rmse_accel_g": \([0-9.e-]*\).*/\1/p' "$tmp/jc")
+    if [ $c -eq 3 ]; then
+        awk -v r="$r" 'BEGIN { exit !(r != "" && r < 0.005) }' && pass || flunk "clean control: base rmse $r g, want < 0.005"
+        grep -q '"finding": "none"' "$tmp/jc" && pass || flunk "clean control: $(grep '"finding"' "$tmp/jc")"
+    else
+        grep -q '"finding": "unloading_hysteresis"' "$tmp/jc" && pass || flunk "clean hysteresis: $(grep '"finding"' "$tmp/jc")"
+        a=$(sed -n 's/.*"fit_after": {"rmse_accel_g": \([0-9.e-]*\).*/\1/p' "$tmp/jc")
+        pk=$(grep '^peak_g' "$tmp/clean$c.csv.truth" | cut -d' ' -f3)
+        awk -v r="$a" -v p="$pk" 'BEGIN { exit !(r != "" && r < 0.005 * p) }' && pass || flunk "clean hysteresis: augmented rmse $a g, want < 0.5% of $pk g"
+    fi
+done
+
 # the proof's scorer on a subset: runs, prints every section
 build/prove $bin "$tmp" 0 21 31 39 56 >"$tmp/p" 2>&1
 for s in "confusion matrix" "correct attribution" "false alarms on controls" "mismatch windows on target" \

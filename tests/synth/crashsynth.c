@@ -2,6 +2,9 @@
  *   crashsynth --list              one line per case: index, effect, strength
  *   crashsynth CASE OUT.csv        case CASE as OUT.csv plus OUT.csv.truth
  *   crashsynth --all DIR           every case as DIR/case_NN.csv (+ .truth)
+ *   crashsynth --clean CASE OUT    case CASE without bias, white noise and
+ *                                  ringing (quantisation kept): the core's
+ *                                  fit against the independent truth
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -34,6 +37,8 @@ int main(int argc, char **argv)
         }
         return 0;
     }
+    int clean = argc == 4 && !strcmp(argv[1], "--clean");
+    if (clean) { argv++; argc--; }
     if (argc == 3) {
         char *end;
         long i = strtol(argv[1], &end, 10);
@@ -42,10 +47,11 @@ int main(int argc, char **argv)
             return 2;
         }
         syn_case_make(&c, (int)i);
+        if (clean) c.noise.bias_g = c.noise.white_g = c.noise.ring_share = 0;
         if (syn_case_write(&c, argv[2])) { fprintf(stderr, "crashsynth: cannot write %s\n", argv[2]); return 1; }
         line(&c);
         return 0;
     }
-    fprintf(stderr, "usage: crashsynth --list | CASE OUT.csv | --all DIR\n");
+    fprintf(stderr, "usage: crashsynth --list | [--clean] CASE OUT.csv | --all DIR\n");
     return 2;
 }

@@ -58,15 +58,17 @@ $(BUILD)/fuzz/fuzz_%: $(BUILD)/fuzz/64/tests/fuzz/fuzz_%.o $(BUILD)/fuzz/lib64.a
 fuzz-build: $(FUZZ_BINS)
 
 fuzz: fuzz-build
-	@for f in $(FUZZ_BINS); do \
+	@bad=0; for f in $(FUZZ_BINS); do \
 	    n=$$(basename $$f); c=$$(echo $$n | sed 's/^fuzz_//; s/_f32$$//'); \
 	    mkdir -p $(BUILD)/fuzz/corpus/$$n; \
-	    echo "== $$n: $(FUZZ_SECONDS) s"; \
-	    $$f -max_total_time=$(FUZZ_SECONDS) -max_len=8192 -rss_limit_mb=1024 -malloc_limit_mb=512 -print_final_stats=1 \
-	        -artifact_prefix=$(BUILD)/fuzz/$$n- $(BUILD)/fuzz/corpus/$$n tests/fuzz/corpus/$$c 2>$(BUILD)/fuzz/$$n.log; \
-	    rc=$$?; grep -E "^(stat::number_of_executed_units|stat::new_units_added)|^#[0-9]+.*DONE" $(BUILD)/fuzz/$$n.log; \
-	    [ $$rc -eq 0 ] || { echo "$$n: FAILED (exit $$rc), see $(BUILD)/fuzz/$$n.log"; tail -40 $(BUILD)/fuzz/$$n.log; exit 1; }; \
-	done; echo "fuzz: all harnesses ran $(FUZZ_SECONDS) s without a finding"
+	    $$f -max_total_time=$(FUZZ_SECONDS) -max_len=16384 -rss_limit_mb=1024 -malloc_limit_mb=512 -print_final_stats=1 \
+	        -artifact_prefix=$(BUILD)/fuzz/$$n- $(BUILD)/fuzz/corpus/$$n tests/fuzz/corpus/$$c >$(BUILD)/fuzz/$$n.log 2>&1; \
+	    rc=$$?; \
+	    echo "$$n: $(FUZZ_SECONDS) s, $$(sed -n 's/^stat::number_of_executed_units: *//p' $(BUILD)/fuzz/$$n.log) runs, $$(grep -o 'cov: [0-9]*' $(BUILD)/fuzz/$$n.log | tail -1) edges, corpus $$(ls $(BUILD)/fuzz/corpus/$$n | wc -l)"; \
+	    if [ $$rc -ne 0 ]; then bad=$$((bad + 1)); grep -E "ERROR|runtime error|invariant failed|Test unit written" $(BUILD)/fuzz/$$n.log | head -5; fi; \
+	done; \
+	if [ $$bad -ne 0 ]; then echo "fuzz: $$bad harness(es) found a failure (inputs in $(BUILD)/fuzz/)"; exit 1; fi; \
+	echo "fuzz: every harness ran $(FUZZ_SECONDS) s without a finding"
 
 # The same harnesses without libFuzzer, for `make test` (tests/fuzz_test.sh):
 # tests/fuzz/fuzz_main.c replays the committed corpus and a bounded number of

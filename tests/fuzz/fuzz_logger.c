@@ -22,7 +22,7 @@
 #include "hal_host.h"
 #include "logger.h"
 
-#define FZ_MAX_SAMPLES 200000
+#define FZ_MAX_SAMPLES 50000   /* 5 s at 10 kHz: several events, and fast runs */
 
 static const double rates[8] = {10000, 20000, 1800, 5000, 50000, 1000, 60000, 12345.5};
 static const double v0s[4] = {0, 15.86, 0.5, 120};

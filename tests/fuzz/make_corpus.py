@@ -127,3 +127,30 @@ put("record_ev5/count_2e9", b"E" + ev5_head(ev5_row(1, "XG", nlp=2 * 10**9)).enc
 # ISO-MME Number of samples beyond size_t (undefined conversion) and 4e9 declared, 12 present
 put("record_mme/huge_count", b"D" + SEP.join(s.encode() for s in (mme, chn, mme_chan().replace(":12\n", ":1e30\n"))))
 put("record_mme/count_4e9", b"D" + SEP.join(s.encode() for s in (mme, chn, mme_chan().replace(":12\n", ":4000000000\n"))))
+
+# ---- event records (firmware/logger.h layout; Fletcher-32 as logger.c) ----
+def fletcher(a, b, data):
+    for x in data:
+        a = (a + x) % 65535
+        b = (b + a) % 65535
+    return a, b
+
+
+def event_record(pulse, summary_words=35, seq=1, floats=()):
+    summary = [0] * summary_words
+    summary[0], summary[20], summary[21], summary[22] = 5000, len(pulse), 10, 3
+    for i, f in enumerate(floats):
+        summary[8 + i] = struct.unpack("<I", struct.pack("<f", f))[0]
+    sbytes = b"".join(struct.pack("<I", w) for w in summary)
+    pbytes = b"".join(struct.pack("<h", v) for v in pulse)
+    a, b = fletcher(0, 0, pbytes)
+    a, b = fletcher(a, b, sbytes)
+    head = struct.pack("<IIII", 0x56455343, 1 | (4 + summary_words) << 16, seq, b << 16 | a)
+    return head + sbytes + pbytes
+
+put("rec_decode/valid", event_record([int(-2000 * math.sin(math.pi * i / 60)) for i in range(60)],
+                                     floats=(10000, 56.0, 0.001, 1.5, 0.01, 44.9, 0.6, 0.07, -30.0)))
+put("rec_decode/nan_fields", event_record([32767, -32768, 0], floats=(float("nan"), float("inf"), -0.0)))
+put("rec_decode/no_pulse", event_record([]))
+put("rec_decode/erased", b"\xff" * 4096)
+put("rec_decode/bad_checksum", event_record([1, 2, 3])[:12] + b"\0\0\0\0" + event_record([1, 2, 3])[16:])

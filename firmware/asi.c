@@ -25,7 +25,7 @@ int asi_init(asi_t *w, double fs_hz)
     w->qmax = (cs_real)(qmax >> shift << shift);
     for (int i = 0; i < CS_AXES; i++) {
         for (uint32_t j = 0; j < w->n; j++)
-            w->q[i][j] = 0;
+            w->q[j][i] = 0;
         w->sum[i] = 0;
         /* n * limit < 2^24 and 2^10 is a power of two: exact in float. */
         w->den[i] = (cs_real)((double)w->n * limit[i] * (double)(1L << ASI_Q_BITS));
@@ -50,14 +50,13 @@ static int32_t odd_count(asi_t *w, int axis, uint32_t p, cs_real v)
         return asi_round(v > 0 ? w->qmax : -w->qmax);
     }
     w->faults++;
-    return w->q[axis][(p == 0 ? w->n : p) - 1];
+    return w->q[(p == 0 ? w->n : p) - 1][axis];
 }
 
 void asi_push_odd(asi_t *w, uint32_t p, cs_real vx, cs_real vy, cs_real vz)
 {
-    asi_put(w, 0, p, odd_count(w, 0, p, vx));
-    asi_put(w, 1, p, odd_count(w, 1, p, vy));
-    asi_put(w, 2, p, odd_count(w, 2, p, vz));
+    int32_t qx = odd_count(w, 0, p, vx), qy = odd_count(w, 1, p, vy);
+    asi_put(w, p, qx, qy, odd_count(w, 2, p, vz));
 }
 
 static cs_real asi_of(const asi_t *w, const int32_t *sum)

@@ -67,7 +67,7 @@ typedef struct {
     cs_real den[CS_AXES];         /* n * 2^10 * limit, exact: sum / den = mean / limit */
     uint32_t clamped, faults;     /* samples saturated / non-finite */
     double fs_hz;
-    int32_t q[CS_AXES][ASI_CAP];  /* the window, quantised counts */
+    int32_t q[ASI_CAP][CS_AXES];  /* the window, quantised counts, a slot per sample */
 } asi_t;
 
 /* Set up for fs_hz with an all-zero window. Returns 0, or -1 when the window
@@ -126,24 +126,76 @@ static inline int32_t asi_round(cs_real v)
 #endif
 }
 
-/* One axis: count q in at slot p, the oldest out. */
-static inline void asi_put(asi_t *w, int i, uint32_t p, int32_t q)
+/* Counts q0..q2 in at slot p, the oldest out (all loads first: adjacent
+ * words pair up in LDRD/STRD). */
+static inline void asi_put(asi_t *w, uint32_t p, int32_t q0, int32_t q1, int32_t q2)
 {
-    w->sum[i] += q - w->q[i][p];   /* |each| <= n qmax < 2^31 */
-    w->q[i][p] = q;
+    int32_t *slot = w->q[p];
+    int32_t o0 = slot[0], o1 = slot[1], o2 = slot[2];
+    int32_t s0 = w->sum[0], s1 = w->sum[1], s2 = w->sum[2];
+    w->sum[0] = s0 + (q0 - o0);   /* |each| <= n qmax < 2^31 */
+    w->sum[1] = s1 + (q1 - o1);
+    w->sum[2] = s2 + (q2 - o2);
+    slot[0] = q0;
+    slot[1] = q1;
+    slot[2] = q2;
 }
 
-/* All axes into slot p. One test for the usual sample: the rounded sum of
- * the magnitudes is at least the largest, and fails for inf and NaN too. */
-static inline void asi_window(asi_t *w, uint32_t p, const cs_real a_g[CS_AXES])
+/* The usual sample, scaled to counts (vx, vy, vz), into slot p; the new
+ * sums to sum[]. */
+static inline void asi_put_scaled(asi_t *w, uint32_t p, cs_real vx, cs_real vy, cs_real vz, int32_t sum[CS_AXES])
+{
+#if defined(__ARM_FP) && !defined(CS_REAL_DOUBLE) && CS_AXES == 3
+    /* The same as asi_put(asi_round(..)), with the slot and the sums moved
+     * by one LDM/STM (VSTM) each: the compiler loads and stores the six
+     * words one by one. */
+    register float c0 __asm__("s0") = vx, c1 __asm__("s1") = vy, c2 __asm__("s2") = vz;
+    register int32_t s0 __asm__("r0"), s1 __asm__("r1"), s2 __asm__("r2");
+    register int32_t o0 __asm__("r3"), o1 __asm__("r4"), o2 __asm__("r5");
+    int32_t *slot = w->q[p];
+    __asm__("vcvtr.s32.f32 %[c0], %[c0]\n\t"
+            "vcvtr.s32.f32 %[c1], %[c1]\n\t"
+            "vcvtr.s32.f32 %[c2], %[c2]\n\t"
+            "ldmia %[sum], {%[s0], %[s1], %[s2]}\n\t"
+            "ldmia %[slot], {%[o0], %[o1], %[o2]}\n\t"
+            "vstmia %[slot], {%[c0], %[c1], %[c2]}\n\t"
+            "sub %[s0], %[s0], %[o0]\n\t"
+            "sub %[s1], %[s1], %[o1]\n\t"
+            "sub %[s2], %[s2], %[o2]\n\t"
+            "vmov %[o0], %[o1], %[c0], %[c1]\n\t"
+            "vmov %[o2], %[c2]\n\t"
+            "add %[s0], %[s0], %[o0]\n\t"
+            "add %[s1], %[s1], %[o1]\n\t"
+            "add %[s2], %[s2], %[o2]\n\t"
+            "stmia %[sum], {%[s0], %[s1], %[s2]}"
+            : [s0] "=&r"(s0), [s1] "=&r"(s1), [s2] "=&r"(s2),
+              [o0] "=&r"(o0), [o1] "=&r"(o1), [o2] "=&r"(o2),
+              [c0] "+t"(c0), [c1] "+t"(c1), [c2] "+t"(c2),
+              "+m"(w->sum[0]), "+m"(w->sum[1]), "+m"(w->sum[2]),
+              "+m"(slot[0]), "+m"(slot[1]), "+m"(slot[2])
+            : [sum] "r"(w->sum), [slot] "r"(slot));
+    sum[0] = s0;
+    sum[1] = s1;
+    sum[2] = s2;
+#else
+    asi_put(w, p, asi_round(vx), asi_round(vy), asi_round(vz));
+    for (int i = 0; i < CS_AXES; i++)
+        sum[i] = w->sum[i];
+#endif
+}
+
+/* All axes into slot p; the new sums to sum[]. One test for the usual
+ * sample: the rounded sum of the magnitudes is at least the largest, and
+ * fails for inf and NaN too. */
+static inline void asi_window(asi_t *w, uint32_t p, const cs_real a_g[CS_AXES], int32_t sum[CS_AXES])
 {
     cs_real vx = a_g[0] * ASI_Q_ONE, vy = a_g[1] * ASI_Q_ONE, vz = a_g[2] * ASI_Q_ONE;   /* exact */
     if (cs_fabs(vx) + cs_fabs(vy) + cs_fabs(vz) <= w->qmax) {
-        asi_put(w, 0, p, asi_round(vx));
-        asi_put(w, 1, p, asi_round(vy));
-        asi_put(w, 2, p, asi_round(vz));
+        asi_put_scaled(w, p, vx, vy, vz, sum);
     } else {
         asi_push_odd(w, p, vx, vy, vz);
+        for (int i = 0; i < CS_AXES; i++)
+            sum[i] = w->sum[i];
     }
 }
 
@@ -159,15 +211,17 @@ static inline void asi_advance(asi_t *w, uint32_t p)
 static inline void asi_push(asi_t *w, const cs_real a_g[CS_AXES])
 {
     uint32_t p = w->pos;
-    asi_window(w, p, a_g);
+    int32_t sum[CS_AXES];
+    asi_window(w, p, a_g, sum);
     asi_advance(w, p);
 }
 
 static inline void asi_step(asi_t *w, const cs_real a_g[CS_AXES])
 {
     uint32_t p = w->pos;
-    asi_window(w, p, a_g);
-    int32_t sx = w->sum[0], sy = w->sum[1], sz = w->sum[2];
+    int32_t sum[CS_AXES];
+    asi_window(w, p, a_g, sum);
+    int32_t sx = sum[0], sy = sum[1], sz = sum[2];
     cs_real rx = (cs_real)sx * w->inv[0], ry = (cs_real)sy * w->inv[1], rz = (cs_real)sz * w->inv[2];
     cs_real r2 = rx * rx + ry * ry + rz * rz;
     /* Compare on a product with 1/den (fast); the reported maximum is the

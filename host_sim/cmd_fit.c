@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include "cli.h"
 #include "cmd.h"
 #include "fit.h"
 #include "model_file.h"
@@ -26,19 +27,6 @@ static int usage(void)
             "         [--substeps N] [--nnls-seeds] [--set NAME=VALUE]...\n"
             "         [--occupant FILE] [--target FILE [--target-mass KG] [--target-v0 KMH]]\n");
     return 2;
-}
-
-static int arg_num(const char *opt, const char *s, double lo, double hi, double *out)
-{
-    char *end;
-    errno = 0;
-    double v = strtod(s, &end);
-    if (!*s || *end || errno || !isfinite(v) || v < lo || v > hi) {
-        fprintf(stderr, "crashsim fit: %s: '%s' is not a number in [%g, %g]\n", opt, s, lo, hi);
-        return -1;
-    }
-    *out = v;
-    return 0;
 }
 
 typedef struct {
@@ -83,16 +71,16 @@ int cmd_fit(int argc, char **argv)
         else if (!strcmp(a, "-o")) out = val;
         else if (!strcmp(a, "--occupant")) occ = val;
         else if (!strcmp(a, "--target")) tgt = val;
-        else if (!strcmp(a, "--mass")) { if (arg_num(a, val, 1, 1e5, &mass)) return 2; }
-        else if (!strcmp(a, "--v0")) { if (arg_num(a, val, 0.1, 300, &v0)) return 2; }
-        else if (!strcmp(a, "--target-mass")) { if (arg_num(a, val, 1, 1e5, &t_mass)) return 2; }
-        else if (!strcmp(a, "--target-v0")) { if (arg_num(a, val, 0, 300, &t_v0)) return 2; }
-        else if (!strcmp(a, "--seed")) { if (arg_num(a, val, 0, 4294967295.0, &seed) || seed != floor(seed)) return 2; }
-        else if (!strcmp(a, "--evals")) { if (arg_num(a, val, 10, 1e9, &evals)) return 2; }
-        else if (!strcmp(a, "--t-end")) { if (arg_num(a, val, 1e-3, 100, &t_end)) return 2; }
-        else if (!strcmp(a, "--substeps")) { if (arg_num(a, val, 1, 1000, &substeps) || substeps != floor(substeps)) return 2; }
+        else if (!strcmp(a, "--mass")) { if (cli_number("fit", a, val, 1, 1e5, &mass)) return 2; }
+        else if (!strcmp(a, "--v0")) { if (cli_number("fit", a, val, 0.1, 300, &v0)) return 2; }
+        else if (!strcmp(a, "--target-mass")) { if (cli_number("fit", a, val, 1, 1e5, &t_mass)) return 2; }
+        else if (!strcmp(a, "--target-v0")) { if (cli_number("fit", a, val, 0, 300, &t_v0)) return 2; }
+        else if (!strcmp(a, "--seed")) { if (cli_number("fit", a, val, 0, 4294967295.0, &seed) || seed != floor(seed)) return 2; }
+        else if (!strcmp(a, "--evals")) { if (cli_number("fit", a, val, 10, 1e9, &evals)) return 2; }
+        else if (!strcmp(a, "--t-end")) { if (cli_number("fit", a, val, 1e-3, 100, &t_end)) return 2; }
+        else if (!strcmp(a, "--substeps")) { if (cli_number("fit", a, val, 1, 1000, &substeps) || substeps != floor(substeps)) return 2; }
         else if (!strcmp(a, "--cfc")) {
-            if (arg_num(a, val, 60, 1000, &cfc) || (cfc != 60 && cfc != 180 && cfc != 600 && cfc != 1000)) {
+            if (cli_number("fit", a, val, 60, 1000, &cfc) || (cfc != 60 && cfc != 180 && cfc != 600 && cfc != 1000)) {
                 fprintf(stderr, "crashsim fit: --cfc: '%s' is not a class (60, 180, 600, 1000)\n", val);
                 return 2;
             }
@@ -230,7 +218,7 @@ int cmd_fit(int argc, char **argv)
             goto done;
         }
         double v;
-        if (arg_num("--set", eq + 1, -1e300, 1e300, &v)) { rc = 2; goto done; }
+        if (cli_number("fit", "--set", eq + 1, -1e300, 1e300, &v)) { rc = 2; goto done; }
         o.model.p[ix] = v;
         set[s] = kind->params[ix].name; /* remember which one */
     }

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "cli.h"
 #include "cmd.h"
 #include "hal_host.h"
 #include "replay.h"
@@ -16,18 +17,6 @@ static int usage(void)
     fprintf(stderr, "usage: crashsim replay FILE [--json] [--mass KG] [--v0 KMH] [--realtime] [--model FILE] [--vs-standard]\n"
                     "  FILE: CSV (time_s,accel_g[,ay_g,az_g]), NHTSA .EV5/.NNN, ISO-MME folder or .mme\n");
     return 2;
-}
-
-static int number_arg(const char *opt, const char *s, double lo, double hi, double *v)
-{
-    char *end;
-    double x = s ? strtod(s, &end) : 0;
-    if (!s || end == s || *end || !(x >= lo && x <= hi)) {
-        fprintf(stderr, "crashsim replay: %s needs a number in [%g, %g], got '%s'\n", opt, lo, hi, s ? s : "");
-        return -1;
-    }
-    *v = x;
-    return 0;
 }
 
 /* --model: the logger predicts with this model (PREDICT HOOK, target issue) */
@@ -47,9 +36,9 @@ int cmd_replay(int argc, char **argv)
             model_path = argv[++i];
         }
         else if (!strcmp(argv[i], "--mass")) {
-            if (number_arg("--mass", i + 1 < argc ? argv[++i] : NULL, 1, 1e6, &mass)) return 2;
+            if (cli_number("replay", "--mass", i + 1 < argc ? argv[++i] : NULL, 1, 1e6, &mass)) return 2;
         } else if (!strcmp(argv[i], "--v0")) {
-            if (number_arg("--v0", i + 1 < argc ? argv[++i] : NULL, 0.1, 400, &v0)) return 2;
+            if (cli_number("replay", "--v0", i + 1 < argc ? argv[++i] : NULL, 0.1, 400, &v0)) return 2;
         } else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
             usage();
             return 0;

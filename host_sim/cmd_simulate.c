@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "cli.h"
 #include "cmd.h"
 #include "model_file.h"
 #include "sim.h"
@@ -14,20 +15,6 @@ static int usage(void)
 {
     fprintf(stderr, "usage: crashsim simulate MODEL [--v0 KMH] [-o OUT.csv] [--json] [--dt S] [--t-end S]\n");
     return 2;
-}
-
-/* A finite number in [lo, hi] from a command-line value. */
-static int arg_num(const char *opt, const char *s, double lo, double hi, double *out)
-{
-    char *end;
-    errno = 0;
-    double v = strtod(s, &end);
-    if (!*s || *end || errno || !isfinite(v) || v < lo || v > hi) {
-        fprintf(stderr, "crashsim: %s: '%s' is not a number in [%g, %g]\n", opt, s, lo, hi);
-        return -1;
-    }
-    *out = v;
-    return 0;
 }
 
 static int write_csv(const char *path, const sim_result_t *r)
@@ -108,13 +95,13 @@ int cmd_simulate(int argc, char **argv)
         else if (!strcmp(a, "-h") || !strcmp(a, "--help")) { usage(); return 0; }
         else if (i + 1 < argc && !strcmp(a, "-o")) out = argv[++i];
         else if (i + 1 < argc && !strcmp(a, "--v0")) {
-            if (arg_num(a, argv[++i], 0.1, 300, &v0)) return 2;
+            if (cli_number("simulate", a, argv[++i], 0.1, 300, &v0)) return 2;
             have_v0 = 1;
         } else if (i + 1 < argc && !strcmp(a, "--dt")) {
-            if (arg_num(a, argv[++i], 1e-7, 0.01, &o.dt_s)) return 2;
+            if (cli_number("simulate", a, argv[++i], 1e-7, 0.01, &o.dt_s)) return 2;
             o.substeps = (int)ceil(o.dt_s / 1e-5 - 1e-9);   /* integrate at <= 10 us */
         } else if (i + 1 < argc && !strcmp(a, "--t-end")) {
-            if (arg_num(a, argv[++i], 1e-4, 10, &o.t_end_s)) return 2;
+            if (cli_number("simulate", a, argv[++i], 1e-4, 10, &o.t_end_s)) return 2;
         } else if (a[0] == '-' || path) {
             fprintf(stderr, "crashsim simulate: unexpected argument '%s'\n", a);
             return usage();

@@ -79,7 +79,7 @@ int logger_init(logger_t *lg, const logger_cfg_t *c)
     lg->reports = 0;
     lg->report = none;
     /* PREDICT HOOK: off (-1) when v0 is unknown or the rate does not fit */
-    (void)predict_init(&lg->pred, c->model, c->v0_ms, fs);
+    lg->predicting = predict_init(&lg->pred, c->model, c->v0_ms, fs) == 0 && lg->pred.m;
     return 0;
 }
 
@@ -500,7 +500,7 @@ static inline __attribute__((always_inline)) void take_sample(logger_t *lg, cons
     }
     if (st == LOGGER_IN_EVENT || st == LOGGER_POST_EVENT) {
         asi_step(&lg->asi, f);
-        if (lg->pred.m)   /* PREDICT HOOK */
+        if (lg->predicting)   /* PREDICT HOOK */
             predict_step(&lg->pred, kin_result(&lg->kin), &lg->asi);
     } else {
         asi_push(&lg->asi, f);

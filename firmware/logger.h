@@ -174,6 +174,7 @@ typedef struct {
     uint32_t pulse_n, pulse_decim, pulse_left;  /* pulse_left: samples to the next pulse sample */
     uint32_t fl_a, fl_b;         /* Fletcher-32 running sums */
     uint32_t step;               /* REPORT progress */
+    int predicting;              /* PREDICT HOOK: pred has a model (the flag near the hot fields) */
     kin_t kin;
     asi_t asi;
     predict_t pred;              /* PREDICT HOOK (target issue): the on-logger prediction */

@@ -1,6 +1,11 @@
 /* prove - the proof of `crashsim diagnose` on concealed synthetic data.
  *
- *   prove CRASHSIM WORKDIR [CASE ...]     (default: every case of synth.h)
+ *   prove [--seed-base N] [-j N] [--only EFFECT|controls] CRASHSIM WORKDIR [CASE ...]
+ *
+ * Default: every case of synth.h from the fixed seeds (seed base 0), two
+ * diagnoses at a time. --seed-base N (N > 0) draws held-out cases of the
+ * same design from other seeds: develop on those, report the fixed set.
+ * --only keeps the cases of one truth (an effect id, or "controls").
  *
  * For each case: write the recording (tests/synth, independent of the code
  * under test), run `CRASHSIM diagnose FILE --mass M --v0 V --json`, read the
@@ -61,24 +66,51 @@ static int finding_index(const char *f)
     return SYN_EFFECTS; /* unexplained (or anything else) */
 }
 
-/* Write case number ci of the run and start its diagnosis. */
-static int launch(int argc, char **argv, int ci, syn_case_t *c, FILE **f)
+static unsigned long seed_base;
+
+/* Write case idx of the run and start its diagnosis. */
+static int launch(const char *crashsim, const char *dir, int idx, syn_case_t *c, FILE **f)
 {
-    int idx = argc > 3 ? atoi(argv[3 + ci]) : ci;
     char path[1024], cmd[2300];
-    syn_case_make(c, idx);
-    snprintf(path, sizeof path, "%s/case_%02d.csv", argv[2], idx);
+    syn_case_make_seeded(c, idx, seed_base);
+    snprintf(path, sizeof path, "%s/case_%02d.csv", dir, idx);
     if (syn_case_write(c, path)) { fprintf(stderr, "prove: cannot write %s\n", path); return -1; }
-    snprintf(cmd, sizeof cmd, "%s diagnose %s --mass %.3f --v0 %.4f --json", argv[1], path, c->truth.mass_kg,
+    snprintf(cmd, sizeof cmd, "%s diagnose %s --mass %.3f --v0 %.4f --json", crashsim, path, c->truth.mass_kg,
              c->truth.v0_ms * 3.6);
     *f = popen(cmd, "r");
     return *f ? 0 : -1;
 }
 
+#define MAX_CASES 1024
+
 int main(int argc, char **argv)
 {
-    if (argc < 3) { fprintf(stderr, "usage: prove CRASHSIM WORKDIR [CASE ...]\n"); return 2; }
-    int ncase = argc > 3 ? argc - 3 : syn_case_count();
+    int jobs = 2, ai = 1;
+    const char *only = NULL;
+    for (; ai + 1 < argc && argv[ai][0] == '-'; ai += 2) {
+        if (!strcmp(argv[ai], "--seed-base")) seed_base = strtoul(argv[ai + 1], NULL, 10);
+        else if (!strcmp(argv[ai], "-j")) jobs = atoi(argv[ai + 1]);
+        else if (!strcmp(argv[ai], "--only")) only = argv[ai + 1];
+        else break;
+    }
+    if (argc - ai < 2 || jobs < 1 || jobs > 8) {
+        fprintf(stderr, "usage: prove [--seed-base N] [-j N] [--only EFFECT|controls] CRASHSIM WORKDIR [CASE ...]\n");
+        return 2;
+    }
+    const char *crashsim = argv[ai], *dir = argv[ai + 1];
+    static int list[MAX_CASES];
+    int ncase = 0, nall = argc - ai > 2 ? argc - ai - 2 : syn_case_count();
+    for (int i = 0; i < nall && ncase < MAX_CASES; i++) {
+        int idx = argc - ai > 2 ? atoi(argv[ai + 2 + i]) : i;
+        if (only) {
+            syn_case_t t;
+            syn_case_make_seeded(&t, idx, seed_base);
+            const char *id = t.truth.effect == SYN_NONE ? "controls" : syn_effect_id(t.truth.effect);
+            if (strcmp(id, only)) continue;
+        }
+        list[ncase++] = idx;
+    }
+    if (seed_base) printf("held-out seeds: seed base %lu\n", seed_base);
     int conf[SYN_EFFECTS][NF] = {{0}};
     int eff_cases = 0, correct = 0, det_cases = 0, det_correct = 0, controls = 0, alarms = 0, unexpl_ctrl = 0;
     int win_total = 0, win_on = 0, improved = 0, correct_findings = 0;
@@ -86,16 +118,20 @@ int main(int argc, char **argv)
     int perr_n[SYN_EFFECTS] = {0};
     printf("%-3s %-23s %-8s %6s  %-23s %-5s %8s %6s  %-13s  %s\n", "#", "truth", "tier", "str%", "finding", "compl",
            "dBICtrue", "win", "rmse a (g)", "parameter errors");
-    /* two diagnoses at a time (the machine has two cores): case ci+1 runs
-     * while case ci is read */
-    syn_case_t c, next;
-    FILE *f = NULL, *f_next = NULL;
-    if (launch(argc, argv, 0, &c, &f)) return 2;
+    /* `jobs` diagnoses at a time; results are read in case order */
+    static syn_case_t cs[MAX_CASES];
+    static FILE *fs[MAX_CASES];
+    int launched = 0;
+    for (; launched < ncase && launched < jobs; launched++)
+        if (launch(crashsim, dir, list[launched], &cs[launched], &fs[launched])) return 2;
     for (int ci = 0; ci < ncase; ci++) {
-        if (ci + 1 < ncase && launch(argc, argv, ci + 1, &next, &f_next)) return 2;
+        syn_case_t c = cs[ci];
+        FILE *f = fs[ci];
         int idx = c.index;
         char *js = f ? slurp(f) : NULL;
         int rc = f ? pclose(f) : -1;
+        if (launched < ncase && launch(crashsim, dir, list[launched], &cs[launched], &fs[launched])) return 2;
+        launched++;
         if (!js || rc != 0) { fprintf(stderr, "prove: case %d: diagnose failed (%d)\n", idx, rc); free(js); return 2; }
 
         char fnd[64];
@@ -157,9 +193,6 @@ int main(int argc, char **argv)
                100 * c.strength, fnd, complete ? "yes" : "no", dtrue, won, wn, rms, perr);
         fflush(stdout);
         free(js);
-        c = next;
-        f = f_next;
-        f_next = NULL;
     }
 
     printf("\nconfusion matrix (rows truth, columns finding)\n%-23s", "");

@@ -72,6 +72,10 @@ double syn_truth_run(const syn_truth_t *t, int effect_off, double fs_hz, size_t 
 
 /* Draw case `index` of the proof set (fixed seed per index). */
 void syn_case_make(syn_case_t *c, int index);
+/* The same case drawn from another seed family: seed_base 0 is the fixed
+ * proof set; any other value gives held-out cases of the same design (same
+ * effect and tier per index) for development. */
+void syn_case_make_seeded(syn_case_t *c, int index, unsigned long seed_base);
 
 /* Total number of cases in the proof set. */
 int syn_case_count(void);

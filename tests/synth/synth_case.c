@@ -148,11 +148,13 @@ static void draw_effect(syn_case_t *c, rng_t *r, int slot)
     }
 }
 
-void syn_case_make(syn_case_t *c, int index)
+void syn_case_make(syn_case_t *c, int index) { syn_case_make_seeded(c, index, 0); }
+
+void syn_case_make_seeded(syn_case_t *c, int index, unsigned long seed_base)
 {
     memset(c, 0, sizeof *c);
     c->index = index;
-    c->seed = 20261212ul + 7919ul * (unsigned long)index;
+    c->seed = 20261212ul + 7919ul * (unsigned long)index + 104729ul * seed_base;
     rng_t r = {c->seed};
     int eff = index < N_CONTROL ? SYN_NONE : 1 + (index - N_CONTROL) / PER_EFFECT;
     c->truth.effect = eff;

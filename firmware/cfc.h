@@ -58,13 +58,14 @@ cs_real cfc_biquad_step(cfc_biquad_t *s, const cfc_coef_t *c, cs_real x);
 /* Start the causal cascade at rest on level x0 (no start-up transient). */
 void cfc_init(cfc_t *f, const cfc_coef_t *c, cs_real x0);
 
+static inline cs_real cfc_cascade(cs_real a0, cs_real b1, cs_real b2, cs_real x, cs_real z[4]);
+
 /* Filter one sample. x must be finite: a NaN or inf would stay in the
  * recursion until the next cfc_init, so faulty samples are substituted
  * before the filter, once, where they are flagged (firmware/logger.c
- * take_sample repeats the last good sample). Inline: it is the hottest code
- * of the logger (once per axis per tick). Uses a1 = 2 a0 = 2 a2, true of
- * every J211 section. */
-static inline cs_real cfc_cascade(cs_real a0, cs_real b1, cs_real b2, cs_real x, cs_real z[4]);
+ * faulty() holds the last good sample). Inline: it is the hottest code of
+ * the logger (once per axis per tick). Uses a1 = 2 a0 = 2 a2, true of every
+ * J211 section. */
 static inline cs_real cfc_step(cfc_t *f, cs_real x)
 {
     return cfc_cascade(f->c.a0, f->c.b1, f->c.b2, x, f->z);

@@ -22,7 +22,7 @@ FUZZ_NAMES := $(patsubst tests/fuzz/fuzz_%.c,%,$(filter-out tests/fuzz/fuzz_main
 # every harness on the double build; the logger also on the float build (the target's arithmetic)
 FUZZ_BINS  := $(foreach f,$(FUZZ_NAMES),$(BUILD)/fuzz/fuzz_$(f)) $(BUILD)/fuzz/fuzz_logger_f32
 
-.PHONY: sanitize fuzz fuzz-build
+.PHONY: sanitize fuzz fuzz-build fuzz-cc
 sanitize:
 	@CC_SAN='$(SAN_CC)' SAN_FLAGS='$(SAN_FLAGS)' sh tests/sanitize.sh
 
@@ -34,15 +34,18 @@ $(BUILD)/bench/core_bench: override CFLAGS := -O2 -g
 $(BUILD)/bench/core_bench: override CC := cc
 endif
 
+fuzz-cc:
+	@command -v $(SAN_CC) >/dev/null || { echo "fuzz: $(SAN_CC) not installed (apt-get install -y --no-install-recommends clang libclang-rt-14-dev)"; exit 1; }
+
 # The harnesses link a coverage-instrumented build of the library (the float
 # one only needs the core and the HAL: fuzz_logger_f32).
 FUZZ_SRC64 := $(FW_SRC) $(HOST_SRC)
 FUZZ_SRC32 := $(FW_SRC) $(wildcard hal/*.c hal/host/*.c)
 FUZZ_CFLAGS = $(FUZZ_FLAGS) $(filter-out -MMD -MP,$(BASEFLAGS)) -MMD -MP
-$(BUILD)/fuzz/64/%.o: %.c
+$(BUILD)/fuzz/64/%.o: %.c | fuzz-cc
 	@mkdir -p $(@D)
 	$(SAN_CC) $(FUZZ_CFLAGS) -DCS_REAL_DOUBLE -c $< -o $@
-$(BUILD)/fuzz/32/%.o: %.c
+$(BUILD)/fuzz/32/%.o: %.c | fuzz-cc
 	@mkdir -p $(@D)
 	$(SAN_CC) $(FUZZ_CFLAGS) -c $< -o $@
 $(BUILD)/fuzz/lib64.a: $(patsubst %.c,$(BUILD)/fuzz/64/%.o,$(FUZZ_SRC64))

@@ -1,6 +1,9 @@
 /* cmd_diagnose.c - `crashsim diagnose FILE [--mass KG] [--v0 KMH] [--json]
- * [--report DIR] [--out DIR] [--occupant FILE]`: fit the base model, locate
- * the mismatch, test the catalogue, say what physics is missing (diagnose.h).
+ * [--report DIR] [--out DIR] [--occupant FILE [--occupant-kg KG]]`: fit the
+ * base model, locate the mismatch, test the catalogue, say what physics is
+ * missing (diagnose.h). With an occupant channel (same rate and time base),
+ * restraint_slack is tested too (ext_restraint_slack.h); without one it is
+ * not offered.
  * Exit 0 whether or not something is found; 1 on bad input, 2 on usage. */
 #include <errno.h>
 #include <math.h>
@@ -10,13 +13,14 @@
 #include <sys/stat.h>
 #include "cmd.h"
 #include "diagnose.h"
+#include "ext_restraint_slack.h"
 #include "model_file.h"
 #include "svg.h"
 
 static int usage(void)
 {
     fprintf(stderr, "usage: crashsim diagnose FILE [--mass KG] [--v0 KMH] [--json] [--report DIR] [--out DIR] "
-                    "[--occupant FILE]\n");
+                    "[--occupant FILE [--occupant-kg KG]]\n");
     return 2;
 }
 
@@ -94,7 +98,19 @@ static void print_json(const diag_result_t *r)
     printf(", \"n_eff\": "); json_num(r->n_eff);
     printf(", \"residual_low_band_g\": "); json_num(r->rms_low_g);
     printf(", \"noise_low_band_g\": "); json_num(r->noise_low_g);
-    printf("},\n  \"excess_explained\": "); json_num(r->excess_explained);
+    printf("},\n  \"occupant_channel\": %s", r->occ ? "true" : "false");
+    if (r->occ) {
+        printf(",\n  \"fit_occupant\": {\"rmse_before_g\": "); json_num(r->occ->rmse_before_g);
+        printf(", \"rmse_after_g\": "); json_num(r->occ->rmse_after_g);
+        printf(", \"slack_taken_up_s\": "); json_num(r->occ->t_taken_s);
+        printf(", \"share_of_ic_drop\": "); json_num(r->occ->share_occupant);
+        printf("},\n  \"mismatch_occupant\": [");
+        for (int i = 0; i < r->occ->n_win; i++)
+            printf("%s{\"t_start_s\": %.5f, \"t_end_s\": %.5f, \"phase\": \"%s\"}", i ? ", " : "",
+                   r->occ->win[i].t_start_s, r->occ->win[i].t_end_s, diag_phase_name(r->occ->win[i].phase));
+        printf("]");
+    }
+    printf(",\n  \"excess_explained\": "); json_num(r->excess_explained);
     printf(",\n  \"rebound_kmh\": {\"before\": "); json_num(r->rebound_before_kmh);
     printf(", \"after\": "); json_num(r->rebound_after_kmh);
     printf("},\n");
@@ -143,19 +159,19 @@ static int write_models(const char *dir, const diag_result_t *r, char *err, size
 int cmd_diagnose(int argc, char **argv)
 {
     const char *file = NULL, *report = NULL, *out = NULL, *occupant = NULL;
-    double mass = 0, v0 = 0;
+    double mass = 0, v0 = 0, occ_kg = OCC_DEFAULT_KG;
     int json = 0;
     for (int i = 0; i < argc; i++) {
         const char *a = argv[i];
         char *end;
         if (!strcmp(a, "--json")) json = 1;
-        else if ((!strcmp(a, "--mass") || !strcmp(a, "--v0")) && i + 1 < argc) {
+        else if ((!strcmp(a, "--mass") || !strcmp(a, "--v0") || !strcmp(a, "--occupant-kg")) && i + 1 < argc) {
             double v = strtod(argv[++i], &end);
             if (*end || !(v > 0) || !isfinite(v)) {
                 fprintf(stderr, "crashsim diagnose: %s: '%s' is not a positive number\n", a, argv[i]);
                 return 2;
             }
-            if (!strcmp(a, "--mass")) mass = v; else v0 = v;
+            if (!strcmp(a, "--mass")) mass = v; else if (!strcmp(a, "--v0")) v0 = v; else occ_kg = v;
         } else if (!strcmp(a, "--report") && i + 1 < argc) report = argv[++i];
         else if (!strcmp(a, "--out") && i + 1 < argc) out = argv[++i];
         else if (!strcmp(a, "--occupant") && i + 1 < argc) occupant = argv[++i];
@@ -171,21 +187,19 @@ int cmd_diagnose(int argc, char **argv)
         fprintf(stderr, "crashsim diagnose: %s\n", err);
         return 1;
     }
-    if (occupant) {
-        record_t occ;
-        if (record_read(&occ, occupant, err, sizeof err)) {
-            fprintf(stderr, "crashsim diagnose: %s\n", err);
-            record_free(&rec);
-            return 1;
-        }
-        record_free(&occ);
-        fprintf(stderr, "crashsim diagnose: note: restraint_slack is not in the catalogue yet; "
-                        "the occupant channel is not used\n");
-    }
     diag_pulse_t p;
     int rc = diag_pulse_make(&p, &rec, mass > 0 ? mass : rec.mass_kg, v0 > 0 ? v0 : rec.v0_kmh, err, sizeof err);
     record_free(&rec);
     if (rc) { fprintf(stderr, "crashsim diagnose: %s\n", err); return 1; }
+    if (occupant) {
+        record_t occ;
+        rc = record_read(&occ, occupant, err, sizeof err);
+        if (!rc) {
+            rc = diag_occ_add(&p, &occ, occ_kg, err, sizeof err);
+            record_free(&occ);
+        }
+        if (rc) { fprintf(stderr, "crashsim diagnose: %s\n", err); diag_pulse_free(&p); return 1; }
+    }
     diag_result_t r;
     if (diagnose(&p, &r)) {
         fprintf(stderr, "crashsim diagnose: %s: the base model could not be fitted\n", file);

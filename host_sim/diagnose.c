@@ -6,6 +6,7 @@
 #include <string.h>
 #include "diagnose.h"
 #include "ext.h"
+#include "ext_restraint_slack.h"
 
 static double rebound_kmh(const double *v, size_t n)
 {
@@ -54,6 +55,10 @@ static void describe(diag_result_t *r, const diag_cand_t *c, char *buf, size_t l
         snprintf(buf, len, "a compartment of %.0f kg joined to the front structure at %.1f Hz", v[0], v[1]);
     else if (!strcmp(c->effect, "braking_friction"))
         snprintf(buf, len, "a friction force mu*m*g with mu = %.2f", v[0]);
+    else if (!strcmp(c->effect, "restraint_slack") && r->occ) /* restraint_slack hook */
+        snprintf(buf, len, "a belt slack of %.1f cm (restraint %.1f Hz, damping ratio %.2f), taken up at %.0f ms, "
+                 "fitted to both channels: occupant RMSE %.2f g -> %.2f g", 100 * v[0], v[1], v[2], 1e3 * v[3],
+                 r->occ->rmse_before_g, r->occ->rmse_after_g);
     else
         snprintf(buf, len, "%s", c->effect);
     (void)r;
@@ -201,6 +206,9 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
             c->why_not = "the improvement lies outside where its physics acts";
         }
     }
+    /* restraint_slack hook (ext_restraint_slack.h): two channels, its own base */
+    if (p->occ_a_g && r->n_cand < DIAG_MAX_CAND && !diag_occ_candidate(p, &r->base, &r->cand[r->n_cand], &r->occ))
+        r->n_cand++;
     qsort(r->cand, (size_t)r->n_cand, sizeof r->cand[0], cmp_cand);
 
     for (int i = 0; i < r->n_cand; i++)
@@ -246,4 +254,6 @@ void diag_result_free(diag_result_t *r)
 {
     diag_sim_free(&r->sim_base);
     diag_sim_free(&r->sim_aug);
+    diag_occ_free(r->occ); /* restraint_slack hook */
+    r->occ = NULL;
 }

@@ -116,6 +116,9 @@ typedef struct {
     double low_ratio;       /* diag_low_ratio_cfc at DIAG_SPLIT_HZ */
     pulse_t cal;            /* the same window prepared for fit.h (host_sim/pulse.h) */
     int has_cal;
+    /* restraint_slack hook (ext_restraint_slack.h): the occupant channel on
+     * the same grid, NULL without --occupant */
+    double *occ_a_g, occ_sigma_pre_g, occ_kg;
 } diag_pulse_t;
 
 /* Prepare the pulse from channel 0 of r. Returns 0 or -1 with err. */
@@ -189,6 +192,7 @@ typedef struct {
     double rebound_before_kmh, rebound_after_kmh;
     double t_mc, t_sep;
     diag_sim_t sim_base, sim_aug;      /* kept for the report */
+    struct diag_occ *occ;              /* restraint_slack hook: two-channel fits, NULL without --occupant */
 } diag_result_t;
 
 /* Diagnose pulse p. Returns 0, or -1 when even the base fit fails. */

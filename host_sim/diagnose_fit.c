@@ -19,6 +19,7 @@
 #include "j211.h"
 #include "nnls.h"
 #include "opt.h"
+#include "ext_restraint_slack.h"
 #include <stdio.h>
 
 #define G0 CS_G
@@ -98,6 +99,8 @@ void diag_pulse_free(diag_pulse_t *p)
     p->a_g = p->v_ms = p->x_m = NULL;
     if (p->has_cal) pulse_free(&p->cal);
     p->has_cal = 0;
+    free(p->occ_a_g); /* restraint_slack hook */
+    p->occ_a_g = NULL;
 }
 
 int diag_sim_alloc(diag_sim_t *s, size_t n)
@@ -229,6 +232,12 @@ static void bounds(const model_t *m, const diag_pulse_t *p, int i, double *lo, d
     if (i == 14) { *lo = 0.50 * v0; *hi = 0.95 * v0; }
     if (!strcmp(q->name, "compartment_mass_kg")) *hi = fmin(*hi, 0.95 * m->p[0]);
     if (!strcmp(q->name, "engine_mass_kg")) *hi = fmin(*hi, 0.3 * m->p[0]);
+}
+
+/* restraint_slack hook (ext_restraint_slack.h): the same bounds for its two-channel fit */
+void diag_param_bounds(const model_t *m, const diag_pulse_t *p, int i, double *lo, double *hi)
+{
+    bounds(m, p, i, lo, hi);
 }
 
 /* LM from m (in place); returns the SSR reached. */

@@ -3,11 +3,12 @@
 #include "ext.h"
 
 extern const ext_t ext_unloading_hysteresis, ext_secondary_mass_impact, ext_sensor_offset,
-    ext_barrier_compliance, ext_compartment_compliance, ext_braking_friction;
+    ext_barrier_compliance, ext_compartment_compliance, ext_braking_friction, ext_restraint_slack;
 
 static const ext_t *const catalogue[] = {
     &ext_unloading_hysteresis, &ext_secondary_mass_impact, &ext_sensor_offset,
     &ext_barrier_compliance,   &ext_compartment_compliance, &ext_braking_friction,
+    &ext_restraint_slack, /* only with an occupant channel (ext_restraint_slack.h) */
 };
 
 const ext_t *ext_at(int i)

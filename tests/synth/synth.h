@@ -13,6 +13,14 @@
  * then what a lab logger adds: a constant bias, white noise, structural
  * ringing (two sensor-mount modes at 150-900 Hz driven by the pulse), clipping at
  * the channel range and 16-bit quantisation over it.
+ *
+ * Occupant cases (restraint_slack and its controls) add a second body: an
+ * occupant on a tension-only Kelvin belt (natural frequency, damping ratio)
+ * that engages after slack_m (0 in the controls), and a second recording,
+ * the occupant's acceleration with its own noise of the same kind
+ * (FILE.occ.csv). The body that carries the crush law is the test mass less
+ * the occupant. The strength of a slack is measured on the occupant channel,
+ * as a share of the occupant pulse's peak.
  */
 #ifndef SYNTH_H
 #define SYNTH_H
@@ -21,7 +29,7 @@
 
 enum {
     SYN_NONE, SYN_HYSTERESIS, SYN_SECONDARY, SYN_OFFSET, SYN_BARRIER,
-    SYN_COMPARTMENT, SYN_FRICTION, SYN_EFFECTS
+    SYN_COMPARTMENT, SYN_FRICTION, SYN_SLACK, SYN_EFFECTS
 };
 
 #define SYN_MAX_P 4
@@ -34,6 +42,8 @@ typedef struct {
     double p[SYN_MAX_P];        /* effect parameters, named by syn_param_name */
     double aux;                 /* engine-barrier stiffness, N/m (secondary) */
     double aux_gap_hi;          /* secondary: the largest gap tried (no contact) */
+    int occupant;               /* an occupant body and channel (slack = p[0] for SYN_SLACK, else 0) */
+    double occ_kg, occ_hz, occ_zeta; /* occupant mass, belt natural frequency, damping ratio */
 } syn_truth_t;
 
 typedef struct {
@@ -53,6 +63,7 @@ typedef struct {
     double strength;            /* achieved max|a_eff - a_base| / max|a_base| */
     double t_active[2];         /* s: where the effect's physics acts */
     double peak_g;              /* peak |a| of the base pulse (unsmoothed) */
+    double occ_peak_g;          /* occupant cases: peak |a| of the occupant's base pulse */
     double permanent_crush_m;   /* hysteresis: dmax*(1 - 1/ratio) of the truth */
     const char *tier;           /* "control", "edge", "moderate", "clear" */
 } syn_case_t;
@@ -69,6 +80,10 @@ const char *syn_param_name(int effect, int i);
  * gets the maximum crush. */
 double syn_truth_run(const syn_truth_t *t, int effect_off, double fs_hz, size_t n, double *acc,
                      double *dmax_m);
+/* The same, with the occupant's acceleration in occ (may be NULL; zeros
+ * without an occupant). */
+double syn_truth_run2(const syn_truth_t *t, int effect_off, double fs_hz, size_t n, double *acc, double *occ,
+                      double *dmax_m);
 
 /* Draw case `index` of the proof set (fixed seed per index). */
 void syn_case_make(syn_case_t *c, int index);
@@ -83,7 +98,11 @@ int syn_case_count(void);
 /* The recording (g, t from -pre_s), n = samples. Caller frees *accel_g. */
 int syn_case_record(const syn_case_t *c, double **accel_g, size_t *n);
 
-/* Write FILE (time_s,accel_g) and FILE.truth; returns 0 or -1. */
+/* The occupant's recording, like syn_case_record (occupant cases only). */
+int syn_case_record_occupant(const syn_case_t *c, double **accel_g, size_t *n);
+
+/* Write FILE (time_s,accel_g) and FILE.truth, and for occupant cases
+ * FILE.occ.csv; returns 0 or -1. */
 int syn_case_write(const syn_case_t *c, const char *path);
 
 #endif

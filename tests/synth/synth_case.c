@@ -11,6 +11,10 @@
  * to the CFC 60 bandwidth (4.4 ms moving average): an unfiltered measure
  * would count the first-millisecond transients no filtered trace shows.
  * The tier is named from the strength reached (edge < 4% <= moderate < 10%).
+ * Then the occupant cases (synth.h): N_SLACK restraint_slack cases (two
+ * edge, two moderate, two clear targets; slack by bisection over 0-0.15 m,
+ * strength on the occupant channel) and N_OCC_CONTROL occupant controls
+ * (slack 0); occupant 60-100 kg on a 6-14 Hz belt, damping ratio 0.1-0.4.
  */
 #include <math.h>
 #include <stdio.h>
@@ -21,22 +25,25 @@
 #define G0 9.80665
 #define N_CONTROL 14
 #define PER_EFFECT 8
+#define N_STD (N_CONTROL + PER_EFFECT * (SYN_SLACK - 1))  /* cases without an occupant */
+#define N_SLACK 6
+#define N_OCC_CONTROL 3
 
 static const char *const effect_ids[SYN_EFFECTS] = {
     "none", "unloading_hysteresis", "secondary_mass_impact", "sensor_offset",
-    "barrier_compliance", "compartment_compliance", "braking_friction",
+    "barrier_compliance", "compartment_compliance", "braking_friction", "restraint_slack",
 };
-static const int n_params[SYN_EFFECTS] = {0, 2, 3, 1, 2, 2, 1};
+static const int n_params[SYN_EFFECTS] = {0, 2, 3, 1, 2, 2, 1, 1};
 static const char *const param_names[SYN_EFFECTS][SYN_MAX_P] = {
     {0}, {"unloading_ratio", "permanent_crush_m"},
     {"gap_m", "engine_mass_kg", "mount_frequency_hz"}, {"offset_g"},
-    {"barrier_mass_kg", "barrier_frequency_hz"}, {"compartment_mass_kg", "frequency_hz"}, {"mu"},
+    {"barrier_mass_kg", "barrier_frequency_hz"}, {"compartment_mass_kg", "frequency_hz"}, {"mu"}, {"slack_m"},
 };
 
 const char *syn_effect_id(int e) { return effect_ids[e]; }
 int syn_n_params(int e) { return n_params[e]; }
 const char *syn_param_name(int e, int i) { return param_names[e][i]; }
-int syn_case_count(void) { return N_CONTROL + PER_EFFECT * (SYN_EFFECTS - 1); }
+int syn_case_count(void) { return N_STD + N_SLACK + N_OCC_CONTROL; }
 
 /* splitmix64: a tiny, seedable, portable generator (same numbers everywhere). */
 typedef struct { unsigned long long s; } rng_t;
@@ -64,6 +71,7 @@ static void set_magnitude(syn_truth_t *t, double u)
     case SYN_SECONDARY: t->p[0] = t->aux_gap_hi * (1 - 0.75 * u); break;
     case SYN_BARRIER: t->p[1] = 300 * exp(-u * log(300 / 12.0)); break;
     case SYN_COMPARTMENT: t->p[1] = 250 * exp(-u * log(250 / 25.0)); break;
+    case SYN_SLACK: t->p[0] = 0.15 * u; break;
     default: break;
     }
 }
@@ -85,10 +93,20 @@ static void smooth(const double *a, size_t n, double fs, double *out)
 
 /* Strength: max |smooth(a_eff) - smooth(a_base)| / max |smooth(a_base)|;
  * acc gets the effect's unsmoothed pulse. */
+/* The channel an effect's strength is measured on: the occupant's for a
+ * slack, else the sensor's. */
+static void channel_run(const syn_case_t *c, int effect_off, size_t n, double *acc)
+{
+    double *veh = c->truth.effect == SYN_SLACK ? malloc(n * sizeof *veh) : NULL;
+    if (veh) syn_truth_run2(&c->truth, effect_off, c->noise.fs_hz, n, veh, acc, NULL);
+    else syn_truth_run(&c->truth, effect_off, c->noise.fs_hz, n, acc, NULL);
+    free(veh);
+}
+
 static double strength_of(const syn_case_t *c, const double *base_s, double *acc, double *tmp, size_t n,
                           double peak_s)
 {
-    syn_truth_run(&c->truth, 0, c->noise.fs_hz, n, acc, NULL);
+    channel_run(c, 0, n, acc);
     smooth(acc, n, c->noise.fs_hz, tmp);
     double m = 0;
     for (size_t i = 0; i < n; i++) m = fmax(m, fabs(tmp[i] - base_s[i]));
@@ -156,11 +174,20 @@ void syn_case_make_seeded(syn_case_t *c, int index, unsigned long seed_base)
     c->index = index;
     c->seed = 20261212ul + 7919ul * (unsigned long)index + 104729ul * seed_base;
     rng_t r = {c->seed};
-    int eff = index < N_CONTROL ? SYN_NONE : 1 + (index - N_CONTROL) / PER_EFFECT;
+    int eff = index < N_CONTROL ? SYN_NONE : index < N_STD ? 1 + (index - N_CONTROL) / PER_EFFECT
+            : index < N_STD + N_SLACK ? SYN_SLACK : SYN_NONE;
     c->truth.effect = eff;
     c->tier = "control";
     draw_base(c, &r);
-    if (eff != SYN_NONE) draw_effect(c, &r, (index - N_CONTROL) % PER_EFFECT);
+    static const int slack_slot[N_SLACK] = {0, 1, 2, 3, 5, 6};
+    if (eff == SYN_SLACK) draw_effect(c, &r, slack_slot[index - N_STD]);
+    else if (eff != SYN_NONE) draw_effect(c, &r, (index - N_CONTROL) % PER_EFFECT);
+    if (index >= N_STD) {
+        c->truth.occupant = 1;
+        c->truth.occ_kg = range(&r, 60, 100);
+        c->truth.occ_hz = range(&r, 6, 14);
+        c->truth.occ_zeta = range(&r, 0.1, 0.4);
+    }
     if (eff == SYN_HYSTERESIS) /* flatten k near max crush: ratio 1 then nears elastic unloading */
         c->truth.kval[3] = c->truth.kval[2] = 0.5 * (c->truth.kval[2] + c->truth.kval[3]);
 
@@ -169,11 +196,14 @@ void syn_case_make_seeded(syn_case_t *c, int index, unsigned long seed_base)
     double *base_s = malloc(n * sizeof *base_s), *tmp = malloc(n * sizeof *tmp);
     if (!base || !acc || !base_s || !tmp) { free(base); free(acc); free(base_s); free(tmp); return; }
     double dmax;
-    double tmax = syn_truth_run(&c->truth, 1, c->noise.fs_hz, n, base, &dmax);
-    smooth(base, n, c->noise.fs_hz, base_s);
-    double peak = 0, peak_s = 0;
-    for (size_t i = 0; i < n; i++) { peak = fmax(peak, fabs(base[i])); peak_s = fmax(peak_s, fabs(base_s[i])); }
+    double tmax = syn_truth_run2(&c->truth, 1, c->noise.fs_hz, n, base, tmp, &dmax);
+    double peak = 0, peak_s = 0, opeak = 0;
+    for (size_t i = 0; i < n; i++) { peak = fmax(peak, fabs(base[i])); opeak = fmax(opeak, fabs(tmp[i])); }
     c->peak_g = peak / G0;
+    c->occ_peak_g = c->truth.occupant ? opeak / G0 : 0;
+    if (eff == SYN_SLACK) memcpy(base, tmp, n * sizeof *base);
+    smooth(base, n, c->noise.fs_hz, base_s);
+    for (size_t i = 0; i < n; i++) peak_s = fmax(peak_s, fabs(base_s[i]));
     c->noise.range_g = c->peak_g * 1.6 < 100 ? 100 : 200;
     c->truth.aux_gap_hi = 1.05 * dmax;
 
@@ -227,23 +257,28 @@ static void ring_mode(const double *a, size_t n, double fs, double f_hz, double 
     }
 }
 
-int syn_case_record(const syn_case_t *c, double **accel_g, size_t *n_out)
+/* One channel as a logger records it: the noiseless pulse of the occupant
+ * (occ) or the sensor, ringing scaled to that pulse's peak, bias, white
+ * noise from the stream `salt`, 16-bit quantisation over the range. */
+static int record_channel(const syn_case_t *c, int occ, unsigned long long salt, double **accel_g, size_t *n_out)
 {
     const syn_noise_t *z = &c->noise;
     size_t npre = (size_t)lround(z->pre_s * z->fs_hz), na = n_after(c), n = npre + na;
     double *a = calloc(na, sizeof *a), *ring = calloc(na, sizeof *ring), *mode = calloc(na, sizeof *mode);
     double *out = calloc(n, sizeof *out);
     if (!a || !ring || !mode || !out) { free(a); free(ring); free(mode); free(out); return -1; }
-    syn_truth_run(&c->truth, 0, z->fs_hz, na, a, NULL);
+    if (occ) syn_truth_run2(&c->truth, 0, z->fs_hz, na, mode, a, NULL);
+    else syn_truth_run(&c->truth, 0, z->fs_hz, na, a, NULL);
+    double peak = occ ? c->occ_peak_g : c->peak_g;
     for (int k = 0; k < 2; k++) {
         ring_mode(a, na, z->fs_hz, z->ring_hz[k], z->ring_zeta[k], mode);
         double s2 = 0; size_t cnt = 0;
         for (size_t i = 0; i < na; i++)
-            if (fabs(a[i]) > 0.05 * c->peak_g * G0) { s2 += mode[i] * mode[i]; cnt++; }
-        double scale = cnt && s2 > 0 ? z->ring_share * c->peak_g * G0 / sqrt(2 * s2 / (double)cnt) : 0;
+            if (fabs(a[i]) > 0.05 * peak * G0) { s2 += mode[i] * mode[i]; cnt++; }
+        double scale = cnt && s2 > 0 ? z->ring_share * peak * G0 / sqrt(2 * s2 / (double)cnt) : 0;
         for (size_t i = 0; i < na; i++) ring[i] += scale * mode[i];
     }
-    rng_t r = {c->seed ^ 0xA5A5A5A5ull};
+    rng_t r = {c->seed ^ salt};
     double q = 2 * z->range_g / 65536.0;
     for (size_t i = 0; i < n; i++) {
         double g = i < npre ? 0 : (a[i - npre] + ring[i - npre]) / G0;
@@ -259,11 +294,21 @@ int syn_case_record(const syn_case_t *c, double **accel_g, size_t *n_out)
     return 0;
 }
 
-int syn_case_write(const syn_case_t *c, const char *path)
+int syn_case_record(const syn_case_t *c, double **accel_g, size_t *n_out)
+{
+    return record_channel(c, 0, 0xA5A5A5A5ull, accel_g, n_out);
+}
+
+int syn_case_record_occupant(const syn_case_t *c, double **accel_g, size_t *n_out)
+{
+    return c->truth.occupant ? record_channel(c, 1, 0x5A5A0CC0ull, accel_g, n_out) : -1;
+}
+
+static int write_csv(const syn_case_t *c, const char *path, int occ)
 {
     double *g;
     size_t n;
-    if (syn_case_record(c, &g, &n)) return -1;
+    if (occ ? syn_case_record_occupant(c, &g, &n) : syn_case_record(c, &g, &n)) return -1;
     FILE *f = fopen(path, "w");
     if (!f) { free(g); return -1; }
     size_t npre = (size_t)lround(c->noise.pre_s * c->noise.fs_hz);
@@ -271,9 +316,16 @@ int syn_case_write(const syn_case_t *c, const char *path)
     for (size_t i = 0; i < n; i++)
         fprintf(f, "%.7f,%.6f\n", ((double)i - (double)npre) / c->noise.fs_hz, g[i]);
     free(g);
-    if (fclose(f)) return -1;
+    return fclose(f) ? -1 : 0;
+}
 
+int syn_case_write(const syn_case_t *c, const char *path)
+{
     char tp[1024];
+    if (write_csv(c, path, 0)) return -1;
+    snprintf(tp, sizeof tp, "%s.occ.csv", path);
+    if (c->truth.occupant && write_csv(c, tp, 1)) return -1;
+    FILE *f;
     snprintf(tp, sizeof tp, "%s.truth", path);
     f = fopen(tp, "w");
     if (!f) return -1;
@@ -288,5 +340,9 @@ int syn_case_write(const syn_case_t *c, const char *path)
     fprintf(f, "white_g = %.4f\nring_share = %.4f\nring_hz = %.1f,%.1f\nbias_g = %.4f\nrange_g = %.0f\n",
             c->noise.white_g, c->noise.ring_share, c->noise.ring_hz[0], c->noise.ring_hz[1], c->noise.bias_g,
             c->noise.range_g);
+    if (t->occupant)
+        fprintf(f, "occupant_kg = %.3f\nrestraint_frequency_hz = %.4f\nrestraint_zeta = %.4f\nslack_m = %.6g\n"
+                "occ_peak_g = %.4f\n", t->occ_kg, t->occ_hz, t->occ_zeta, t->effect == SYN_SLACK ? t->p[0] : 0.0,
+                c->occ_peak_g);
     return fclose(f) ? -1 : 0;
 }

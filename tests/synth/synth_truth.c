@@ -19,6 +19,10 @@
  *                 mc is joined by a spring of natural frequency f (reduced
  *                 mass, 10% damping); the sensor is on the compartment.
  *   friction      mu*m*g opposing the car's motion from impact onward.
+ *   occupant      (base or friction-free body of the test mass less the
+ *                 occupant) the occupant, mass 2, on a belt k = mo (2 pi f)^2,
+ *                 c = 2 zeta sqrt(k mo), tension only, engaging once the
+ *                 occupant has moved slack_m forward relative to the body.
  */
 #include <math.h>
 #include <string.h>
@@ -94,6 +98,17 @@ static void deriv(const syn_truth_t *t, int on, const st_t *s, double dmax, doub
     }
     default: {
         double f = crush_force(t, e == SYN_HYSTERESIS, s->x[0], s->v[0], dmax);
+        if (t->occupant) {
+            double mo = t->occ_kg, k = mo * pow(2 * M_PI * t->occ_hz, 2), c = 2 * t->occ_zeta * sqrt(k * mo);
+            double d = s->x[2] - s->x[0] - (e == SYN_SLACK ? t->p[0] : 0), fb = 0;
+            if (d > 0) {
+                fb = k * d + c * (s->v[2] - s->v[0]);
+                if (fb < 0) fb = 0;
+            }
+            a[0] = (-f + fb) / (m - mo);
+            a[2] = -fb / mo;
+            break;
+        }
         a[0] = -f / m;
         if (e == SYN_FRICTION) {
             double r = s->v[0] / SYN_FRICTION_V;
@@ -133,16 +148,24 @@ static void rk4(const syn_truth_t *t, int on, st_t *s, double dmax)
 double syn_truth_run(const syn_truth_t *t, int effect_off, double fs_hz, size_t n, double *acc,
                      double *dmax_m)
 {
+    return syn_truth_run2(t, effect_off, fs_hz, n, acc, NULL, dmax_m);
+}
+
+double syn_truth_run2(const syn_truth_t *t, int effect_off, double fs_hz, size_t n, double *acc, double *occ,
+                      double *dmax_m)
+{
     int on = !effect_off, e = on ? t->effect : SYN_NONE;
     st_t s;
     memset(&s, 0, sizeof s);
     s.v[0] = t->v0_ms;
     if (e == SYN_SECONDARY || e == SYN_COMPARTMENT) s.v[1] = t->v0_ms;
+    if (t->occupant) s.v[2] = t->v0_ms;
     double dmax = 0, tmax = 0, a[3];
     long per = lround(1.0 / (fs_hz * H_S));
     for (size_t i = 0; i < n; i++) {
         deriv(t, on, &s, dmax, a);
         acc[i] = a[sensor_of(e)] + (e == SYN_OFFSET ? t->p[0] * G0 : 0);
+        if (occ) occ[i] = a[2];
         for (long j = 0; j < per; j++) {
             rk4(t, on, &s, dmax);
             double d = crush_of(e, &s);

@@ -1,0 +1,49 @@
+#!/bin/sh
+# diagnose_occupant_test.sh - restraint_slack: `crashsim diagnose --occupant`
+# on the generator's two-channel cases (tests/synth: its own RK4 truth and
+# belt law, not the code under test). The references are the generator's
+# truth files: the slack it was built with, and zero slack for a control.
+. tests/cli_lib.sh
+bin=build/crashsim
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+val() { grep "^$1 = " "$2" | cut -d' ' -f3; }
+run() { # case: write it, diagnose both channels into $tmp/jN
+    build/crashsynth "$1" "$tmp/c$1.csv" >/dev/null
+    t="$tmp/c$1.csv.truth"
+    $bin diagnose "$tmp/c$1.csv" --mass "$(val mass_kg "$t")" --v0 "$(val v0_kmh "$t")" \
+        --occupant "$tmp/c$1.csv.occ.csv" --occupant-kg "$(val occupant_kg "$t")" --json >"$tmp/j$1" 2>"$tmp/e$1"
+}
+
+# case 66: a 1.7 cm slack (15% of the occupant pulse peak) is found, slack_m
+# within 10% and the belt frequency within 10% of the truth, the occupant
+# channel's RMSE falls
+run 66 && pass || flunk "diagnose case 66: $(cat "$tmp/e66")"
+grep -q '"finding": "restraint_slack"' "$tmp/j66" && pass || flunk "case 66: $(grep '"finding"' "$tmp/j66")"
+got=$(sed -n 's/.*"params": {"slack_m": \([0-9.e-]*\).*/\1/p' "$tmp/j66" | tail -1)
+awk -v g="$got" -v w="$(val slack_m "$tmp/c66.csv.truth")" 'BEGIN { exit !(g != "" && (g - w) / w < 0.1 && (w - g) / w < 0.1) }' \
+    && pass || flunk "case 66: slack_m $got, truth $(val slack_m "$tmp/c66.csv.truth")"
+got=$(sed -n 's/.*"restraint_frequency_hz": \([0-9.e-]*\).*/\1/p' "$tmp/j66" | tail -1)
+awk -v g="$got" -v w="$(val restraint_frequency_hz "$tmp/c66.csv.truth")" 'BEGIN { exit !(g != "" && (g - w) / w < 0.1 && (w - g) / w < 0.1) }' \
+    && pass || flunk "case 66: restraint_frequency_hz $got, truth $(val restraint_frequency_hz "$tmp/c66.csv.truth")"
+b=$(sed -n 's/.*"fit_occupant": {"rmse_before_g": \([0-9.e-]*\), "rmse_after_g": \([0-9.e-]*\).*/\1 \2/p' "$tmp/j66")
+echo "$b" | awk '{ exit !(NF == 2 && $2 < 0.5 * $1) }' && pass || flunk "case 66: occupant rmse before/after $b"
+
+# control 68: an occupant on a belt without slack gives no restraint_slack finding
+run 68 && pass || flunk "diagnose case 68: $(cat "$tmp/e68")"
+grep -q '"finding": "restraint_slack"' "$tmp/j68" && flunk "control 68: restraint_slack found" || pass
+grep -q '"occupant_channel": true' "$tmp/j68" && pass || flunk "control 68: occupant channel not used"
+
+# without --occupant the extension is not offered
+m=$(val mass_kg "$tmp/c66.csv.truth"); v=$(val v0_kmh "$tmp/c66.csv.truth")
+$bin diagnose "$tmp/c66.csv" --mass "$m" --v0 "$v" --json >"$tmp/jn" 2>/dev/null
+grep -q '"occupant_channel": false' "$tmp/jn" && pass || flunk "no occupant: occupant_channel not false"
+grep -q 'restraint_slack' "$tmp/jn" && flunk "no occupant: restraint_slack offered" || pass
+
+# bad occupant input: the file named on stderr, nothing on stdout, exit 1
+out=$($bin diagnose "$tmp/c66.csv" --mass "$m" --v0 "$v" --occupant "$tmp/none.csv" 2>"$tmp/err"); rc=$?
+[ $rc -eq 1 ] && [ -z "$out" ] && grep -q "none.csv" "$tmp/err" && pass || flunk "missing occupant file: rc $rc"
+awk -F, 'NR == 1 || NR % 2 == 0' "$tmp/c66.csv.occ.csv" >"$tmp/half.csv"   # half the rate
+out=$($bin diagnose "$tmp/c66.csv" --mass "$m" --v0 "$v" --occupant "$tmp/half.csv" 2>"$tmp/err"); rc=$?
+[ $rc -eq 1 ] && [ -z "$out" ] && grep -q "same rate" "$tmp/err" && pass || flunk "occupant at another rate: rc $rc $(cat "$tmp/err")"
+expect_status 2 $bin diagnose "$tmp/c66.csv" --occupant "$tmp/c66.csv.occ.csv" --occupant-kg -5
+done_checks diagnose_occupant_test

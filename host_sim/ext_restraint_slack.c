@@ -215,9 +215,26 @@ static int ssr2(const model_t *m, const diag_pulse_t *p, diag_sim_t *sv, diag_si
     return 0;
 }
 
-/* Base (slack 0) from the vehicle fit: the belt over a frequency grid with
- * the vehicle held, then everything but the slack free. */
-static double fit_base(model_t *b, const diag_pulse_t *p, double wv, double *wo)
+/* Weights 1 / rms of each channel's residual under m. */
+static int weights(const model_t *m, const diag_pulse_t *p, double *wv, double *wo)
+{
+    diag_sim_t sv, so;
+    double ssv, sso;
+    int rc = diag_sim_alloc(&sv, p->n) || diag_sim_alloc(&so, p->n) || ssr2(m, p, &sv, &so, &ssv, &sso) ? -1 : 0;
+    diag_sim_free(&sv); diag_sim_free(&so);
+    if (!rc) {
+        *wv = 1 / fmax(sqrt(ssv / (double)p->n), 1e-6);
+        *wo = 1 / fmax(sqrt(sso / (double)p->n), 1e-6);
+    }
+    return rc;
+}
+
+/* Base (slack 0) from the vehicle fit: the belt over a frequency grid on
+ * the occupant channel alone with the vehicle held (the vehicle channel
+ * would pull the belt rigid to restore the single-mass fit), then every
+ * parameter but the slack free on both channels, each weighted by its own
+ * residual rms; *wv, *wo get the weights of the base found. */
+static double fit_base(model_t *b, const diag_pulse_t *p, double *wv, double *wo)
 {
     static const double f0[] = {5, 9, 15, 25};
     double best = INFINITY;
@@ -226,20 +243,12 @@ static double fit_base(model_t *b, const diag_pulse_t *p, double wv, double *wo)
         model_t t = t0;
         t.p[I_FREQ] = f0[i];
         t.p[I_ZETA] = 0.2;
-        double f = fit2(&t, p, wv, *wo, 0, 0, 300);
+        double f = fit2(&t, p, 0, 1, 0, 0, 300);
         if (f < best) { best = f; *b = t; }
     }
-    if (!isfinite(best)) return INFINITY;
-    /* weight the occupant channel by its own residual rms from here on */
-    diag_sim_t sv, so;
-    double ssv, sso;
-    if (diag_sim_alloc(&sv, p->n) || diag_sim_alloc(&so, p->n) || ssr2(b, p, &sv, &so, &ssv, &sso)) {
-        diag_sim_free(&sv); diag_sim_free(&so);
-        return INFINITY;
-    }
-    diag_sim_free(&sv); diag_sim_free(&so);
-    *wo = 1 / fmax(sqrt(sso / (double)p->n), 1e-6);
-    return fit2(b, p, wv, *wo, 1, 0, 1500);
+    if (!isfinite(best) || weights(b, p, wv, wo)) return INFINITY;
+    if (!isfinite(fit2(b, p, *wv, *wo, 1, 0, 1500)) || weights(b, p, wv, wo)) return INFINITY;
+    return 2.0 * (double)p->n; /* the weighted SSR of b under its own weights */
 }
 
 int diag_occ_candidate(const diag_pulse_t *p, const model_t *vehicle_base, diag_cand_t *c, struct diag_occ **out)
@@ -260,11 +269,8 @@ int diag_occ_candidate(const diag_pulse_t *p, const model_t *vehicle_base, diag_
     for (int j = 0; j < EXT_N_BASE; j++) base.p[j] = vehicle_base->p[j];
     base.p[I_OCC] = p->occ_kg;
     base.p[I_SLACK] = 0;
-    if (diag_simulate(vehicle_base, p, &bv)) goto fail;
-    double ssv = 0;
-    for (size_t i = 0; i < n; i++) ssv += (bv.a_g[i] - p->a_g[i]) * (bv.a_g[i] - p->a_g[i]);
-    double wv = 1 / fmax(sqrt(ssv / (double)n), 1e-6), wo = 1;
-    double fb = fit_base(&base, p, wv, &wo);
+    double wv = 1, wo = 1;
+    double fb = fit_base(&base, p, &wv, &wo);
     if (!isfinite(fb)) goto fail;
 
     /* augmentation: slack over a grid with the vehicle held, the best two
@@ -275,7 +281,7 @@ int diag_occ_candidate(const diag_pulse_t *p, const model_t *vehicle_base, diag_
     for (int i = 0; i < 5; i++) {
         model_t t = base;
         t.p[I_SLACK] = s0[i];
-        double f = fit2(&t, p, wv, wo, 0, 1, 300);
+        double f = fit2(&t, p, 0, wo, 0, 1, 300);
         if (f < sf[0]) { sf[1] = sf[0]; stage[1] = stage[0]; sf[0] = f; stage[0] = t; }
         else if (f < sf[1]) { sf[1] = f; stage[1] = t; }
     }

@@ -14,7 +14,11 @@
  * region, parameter recovery errors, the fit improvement of every finding,
  * false alarms on controls. Detectability in principle is judged by the
  * refit of the TRUE augmented structure: its delta BIC from the candidates
- * list (below -6 = detectable). Exit 0 when every goal is met, 1 otherwise.
+ * list (below -6 = detectable). Occupant cases (synth.h) pass their second
+ * channel (--occupant); a restraint_slack case is scored on the occupant
+ * channel: its strength (share of the occupant pulse peak), its mismatch
+ * windows and RMSE (mismatch_occupant, fit_occupant).
+ * Exit 0 when every goal is met, 1 otherwise.
  */
 #include <math.h>
 #include <stdio.h>
@@ -75,8 +79,10 @@ static int launch(const char *crashsim, const char *dir, int idx, syn_case_t *c,
     syn_case_make_seeded(c, idx, seed_base);
     snprintf(path, sizeof path, "%s/case_%02d.csv", dir, idx);
     if (syn_case_write(c, path)) { fprintf(stderr, "prove: cannot write %s\n", path); return -1; }
-    snprintf(cmd, sizeof cmd, "%s diagnose %s --mass %.3f --v0 %.4f --json", crashsim, path, c->truth.mass_kg,
-             c->truth.v0_ms * 3.6);
+    int o = snprintf(cmd, sizeof cmd, "%s diagnose %s --mass %.3f --v0 %.4f --json", crashsim, path,
+                     c->truth.mass_kg, c->truth.v0_ms * 3.6);
+    if (c->truth.occupant) /* restraint_slack cases and occupant controls: both channels */
+        snprintf(cmd + o, sizeof cmd - (size_t)o, " --occupant %s.occ.csv --occupant-kg %.3f", path, c->truth.occ_kg);
     *f = popen(cmd, "r");
     return *f ? 0 : -1;
 }
@@ -149,6 +155,10 @@ int main(int argc, char **argv)
         /* windows */
         int wn = 0, won = 0;
         const char *w = key_at(js, "mismatch"), *wend = key_at(js, "candidates");
+        if (te == SYN_SLACK) { /* a slack shows in the occupant channel: its windows, its RMSE */
+            w = key_at(js, "mismatch_occupant");
+            wend = w ? strchr(w, ']') : NULL;
+        }
         while (w && (w = key_at(w, "t_start_s")) && (!wend || w < wend)) {
             double a = strtod(w, NULL), b = num_after(w, "t_end_s");
             wn++;
@@ -156,6 +166,10 @@ int main(int argc, char **argv)
         }
         double rb = num_after(key_at(js, "fit_before"), "rmse_accel_g");
         double ra = num_after(key_at(js, "fit_after"), "rmse_accel_g");
+        if (te == SYN_SLACK) {
+            rb = num_after(key_at(js, "fit_occupant"), "rmse_before_g");
+            ra = num_after(key_at(js, "fit_occupant"), "rmse_after_g");
+        }
         char perr[256] = "";
         if (te == SYN_NONE) {
             controls++;

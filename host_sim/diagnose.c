@@ -56,9 +56,7 @@ static void describe(diag_result_t *r, const diag_cand_t *c, char *buf, size_t l
     else if (!strcmp(c->effect, "braking_friction"))
         snprintf(buf, len, "a friction force mu*m*g with mu = %.2f", v[0]);
     else if (!strcmp(c->effect, "restraint_slack") && r->occ) /* restraint_slack hook */
-        snprintf(buf, len, "a belt slack of %.1f cm (restraint %.1f Hz, damping ratio %.2f), taken up at %.0f ms, "
-                 "fitted to both channels: occupant RMSE %.2f g -> %.2f g", 100 * v[0], v[1], v[2], 1e3 * v[3],
-                 r->occ->rmse_before_g, r->occ->rmse_after_g);
+        diag_occ_describe(r->occ, v, buf, len);
     else
         snprintf(buf, len, "%s", c->effect);
     (void)r;

@@ -106,6 +106,17 @@ int diag_occ_add(diag_pulse_t *p, const record_t *r, double occupant_kg, char *e
 
 void diag_occ_free(struct diag_occ *o) { free(o); }
 
+void diag_occ_describe(const struct diag_occ *o, const double *v, char *buf, size_t len)
+{
+    char where[96] = "exceeds the noise in no window";
+    if (o->n_win)
+        snprintf(where, sizeof where, "is concentrated at %.0f-%.0f ms", 1e3 * o->win[0].t_start_s,
+                 1e3 * o->win[0].t_end_s);
+    snprintf(buf, len, "in the occupant channel the residual of the belt without slack %s; a belt slack of %.1f cm "
+             "(restraint %.1f Hz, damping ratio %.2f), taken up at %.0f ms, fitted to both channels (occupant RMSE "
+             "%.2f g -> %.2f g)", where, 100 * v[0], v[1], v[2], 1e3 * v[3], o->rmse_before_g, o->rmse_after_g);
+}
+
 /* ---- two-channel least squares ------------------------------------------ */
 
 typedef struct {

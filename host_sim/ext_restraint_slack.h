@@ -52,6 +52,10 @@ int diag_occ_candidate(const diag_pulse_t *p, const model_t *vehicle_base, diag_
 
 void diag_occ_free(struct diag_occ *o);
 
+/* The finding in words from o and the candidate's params v (slack_m,
+ * restraint_frequency_hz, restraint_zeta, slack_taken_up_s). */
+void diag_occ_describe(const struct diag_occ *o, const double *v, char *buf, size_t len);
+
 /* Hook in diagnose_fit.c: the diagnosis's bounds of parameter i for pulse p. */
 void diag_param_bounds(const model_t *m, const diag_pulse_t *p, int i, double *lo, double *hi);
 

@@ -29,17 +29,25 @@ static int split(char *buf, char **field, int max)
     }
 }
 
+/* The current line, past a UTF-8 byte order mark on the file's first line
+ * (spreadsheet exports put one there, before comments or the header). */
+static char *line_text(rec_text_t *t)
+{
+    char *s = t->buf;
+    if (t->line == 1 && !strncmp(s, "\xEF\xBB\xBF", 3)) s += 3;
+    return s;
+}
+
 static int header(rec_text_t *t, int *ncol, char *err, size_t errlen)
 {
     int rc;
     while ((rc = rec_next(t, err, errlen)) == 1) {
-        char *s = rec_trim(t->buf);
+        char *s = rec_trim(line_text(t));
         if (*s && *s != '#') break;
     }
     if (rc < 0) return -1;
     if (rc == 0) return rec_fail(err, errlen, t->path, t->line, "empty file: missing header `time_s,accel_g`");
-    char *line = t->buf;
-    if (!strncmp(line, "\xEF\xBB\xBF", 3)) line += 3;   /* UTF-8 byte order mark (spreadsheet exports) */
+    char *line = line_text(t);
     char *f[6];
     int n = split(rec_trim(line), f, 5);
     if (n != 2 && n != 4 && n != 5)
@@ -118,7 +126,7 @@ int record_read_csv(record_t *r, const char *path, char *err, size_t errlen)
         size_t i = 0;
         int hdr = 0;
         while (rec_next(t, err, errlen) == 1) {
-            char *s = rec_trim(t->buf);
+            char *s = rec_trim(line_text(t));
             if (!*s || (!hdr && *s == '#')) continue;
             if (!hdr) { hdr = 1; continue; }
             double ts = strtod(s, NULL);

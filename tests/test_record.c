@@ -200,6 +200,11 @@ static void csv(void)
           "byte order mark, header case and blanks tolerated: %s", err);
     record_free(&r);
 
+    p = put_file("bomc.csv", "\xEF\xBB\xBF# exported\ntime_s,accel_g\n0,1\n1e-3,2\n2e-3,3\n3e-3,4\n4e-3,5\n5e-3,6\n6e-3,7\n7e-3,8\n8e-3,9\n9e-3,10\n");
+    CHECK(record_read(&r, p, err, sizeof err) == 0 && r.n == 10 && r.ch[REC_AX][0] == 1,
+          "byte order mark before a comment line: %s", err);
+    record_free(&r);
+
     char text[4096] = "time_s,accel_g,ay_g,az_g,yaw_dps\r\n";
     for (int i = 0; i < 12; i++) {
         size_t k = strlen(text);

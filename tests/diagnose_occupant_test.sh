@@ -7,17 +7,18 @@
 bin=build/crashsim
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 val() { grep "^$1 = " "$2" | cut -d' ' -f3; }
-run() { # case: write it, diagnose both channels into $tmp/jN
-    build/crashsynth "$1" "$tmp/c$1.csv" >/dev/null
-    t="$tmp/c$1.csv.truth"
-    $bin diagnose "$tmp/c$1.csv" --mass "$(val mass_kg "$t")" --v0 "$(val v0_kmh "$t")" \
-        --occupant "$tmp/c$1.csv.occ.csv" --occupant-kg "$(val occupant_kg "$t")" --json >"$tmp/j$1" 2>"$tmp/e$1"
+run() { # case [options]: write it, diagnose both channels into $tmp/jN
+    c=$1; shift
+    build/crashsynth "$c" "$tmp/c$c.csv" >/dev/null
+    t="$tmp/c$c.csv.truth"
+    $bin diagnose "$tmp/c$c.csv" --mass "$(val mass_kg "$t")" --v0 "$(val v0_kmh "$t")" \
+        --occupant "$tmp/c$c.csv.occ.csv" --occupant-kg "$(val occupant_kg "$t")" --json "$@" >"$tmp/j$c" 2>"$tmp/e$c"
 }
 
 # case 66: a 1.7 cm slack (15% of the occupant pulse peak) is found, slack_m
 # within 10% and the belt frequency within 10% of the truth, the occupant
 # channel's RMSE falls
-run 66 && pass || flunk "diagnose case 66: $(cat "$tmp/e66")"
+run 66 --out "$tmp/out" && pass || flunk "diagnose case 66: $(cat "$tmp/e66")"
 grep -q '"finding": "restraint_slack"' "$tmp/j66" && pass || flunk "case 66: $(grep '"finding"' "$tmp/j66")"
 got=$(sed -n 's/.*"params": {"slack_m": \([0-9.e-]*\).*/\1/p' "$tmp/j66" | tail -1)
 awk -v g="$got" -v w="$(val slack_m "$tmp/c66.csv.truth")" 'BEGIN { exit !(g != "" && (g - w) / w < 0.1 && (w - g) / w < 0.1) }' \
@@ -27,6 +28,9 @@ awk -v g="$got" -v w="$(val restraint_frequency_hz "$tmp/c66.csv.truth")" 'BEGIN
     && pass || flunk "case 66: restraint_frequency_hz $got, truth $(val restraint_frequency_hz "$tmp/c66.csv.truth")"
 b=$(sed -n 's/.*"fit_occupant": {"rmse_before_g": \([0-9.e-]*\), "rmse_after_g": \([0-9.e-]*\).*/\1 \2/p' "$tmp/j66")
 echo "$b" | awk '{ exit !(NF == 2 && $2 < 0.5 * $1) }' && pass || flunk "case 66: occupant rmse before/after $b"
+# the augmented model file is a restraint_slack model that simulate runs, occupant included
+grep -q '^model = restraint_slack' "$tmp/out/augmented.model" && pass || flunk "augmented.model kind"
+$bin simulate "$tmp/out/augmented.model" >"$tmp/sim" 2>&1 && grep -q occupant "$tmp/sim" && pass || flunk "simulate augmented.model: $(cat "$tmp/sim")"
 
 # control 68: an occupant on a belt without slack gives no restraint_slack finding
 run 68 && pass || flunk "diagnose case 68: $(cat "$tmp/e68")"

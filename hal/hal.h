@@ -12,7 +12,7 @@
 #include <stdint.h>
 #include "cs_real.h"
 
-/* ---- Sample source: fixed rate, 1 to 3 axes ------------------------------ */
+/* ---- Sample source: fixed rate, 1 axis (x) or 3 (x, y, z) ---------------- */
 
 enum {
     HAL_SAMPLE_OK       = 0,
@@ -27,7 +27,7 @@ typedef struct {
 
 typedef struct {
     cs_real rate_hz;     /* fixed sampling rate */
-    uint8_t axes;        /* 1 (x only) to 3 */
+    uint8_t axes;        /* 1 (x only) or 3 (x, y, z) */
     cs_real v0_ms;       /* configured impact speed, m/s; 0 = unknown */
     cs_real range_g;     /* channel full scale, g; |a| above it is a fault */
 } hal_source_t;

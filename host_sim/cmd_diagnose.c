@@ -80,6 +80,8 @@ static void print_json(const diag_result_t *r)
         const diag_cand_t *c = &r->cand[i];
         printf("%s\n    {\"effect\": \"%s\", \"delta_ic\": ", i ? "," : "", c->effect);
         json_num(c->delta_ic);
+        printf(", \"delta_ic_band\": ");
+        json_num(c->delta_ic_band);
         printf(", \"valid\": %s, \"gain_in_region\": ", c->valid ? "true" : "false");
         json_num(c->gain_in_region);
         printf(", \"rmse_accel_g\": ");
@@ -98,6 +100,8 @@ static void print_json(const diag_result_t *r)
     printf(", \"n_eff\": "); json_num(r->n_eff);
     printf(", \"residual_low_band_g\": "); json_num(r->rms_low_g);
     printf(", \"noise_low_band_g\": "); json_num(r->noise_low_g);
+    printf(", \"n_eff_low_band\": "); json_num(r->n_eff_low);
+    printf(", \"low_band_factor\": "); json_num(r->low_factor);
     printf("},\n  \"occupant_channel\": %s", r->occ ? "true" : "false");
     if (r->occ) {
         printf(",\n  \"fit_occupant\": {\"rmse_before_g\": "); json_num(r->occ->rmse_before_g);

@@ -32,6 +32,41 @@ static int in_region(const ext_t *e, const diag_sim_t *s, double t, double t_end
     }
 }
 
+/* Does an extension parameter sit on its search bound (diagnose_fit.c's)?
+ * A range's edge is no physical value, except where the bound is a physical
+ * limit: unloading_ratio 1 is elastic unloading along a straight line. */
+static int pinned(const model_t *m, const diag_pulse_t *p)
+{
+    for (int i = EXT_N_BASE; i < m->kind->n_params; i++) {
+        const model_param_t *q = &m->kind->params[i];
+        int lg = (q->flags & MP_LOG) != 0;
+        if ((q->flags & MP_INPUT) || !strcmp(q->name, "unloading_ratio")) continue;
+        double lo, hi, v = m->p[i];
+        diag_param_bounds(m, p, i, &lo, &hi);
+        if (lg) { lo = log(lo); hi = log(hi); v = log(fmax(v, 1e-300)); }
+        if (hi > lo && (v - lo < DIAG_PIN_TOL * (hi - lo) || hi - v < DIAG_PIN_TOL * (hi - lo))) return 1;
+    }
+    return 0;
+}
+
+/* An offset must stand out of the record's own noise where it shows alone:
+ * after separation (the whole record without one, or with under three
+ * blocks after it), offset / se of the
+ * residual's mean there, by batch means (correlated noise, ringing), beyond
+ * Student's t at 1% on the blocks' degrees of freedom. ra2 holds the
+ * candidate's residual, s its simulation. */
+static int offset_significant(const diag_cand_t *c, const double *ra2, size_t n, const diag_pulse_t *p,
+                              const diag_sim_t *s, double t_end)
+{
+    size_t i0 = s->t_sep < t_end - 0.01 ? (size_t)(s->t_sep / p->dt_s) : 0, blk = (size_t)lround(DIAG_BLOCK_S / p->dt_s);
+    if (i0 >= n || n - i0 < 3 * blk) i0 = 0; /* too short after separation: the whole record, where it acts too */
+    int nb;
+    double se = diag_mean_se(ra2 + i0, n - i0, blk, &nb);
+    if (!(nb >= 3) || !(se > 0)) return 0;
+    double off = c->model.p[EXT_N_BASE];
+    return fabs(off) / se > diag_t_quantile(nb - 1, DIAG_Z_TEST);
+}
+
 static int cmp_cand(const void *a, const void *b)
 {
     const diag_cand_t *x = a, *y = b;
@@ -107,11 +142,11 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
     r->best = -1;
     size_t n = p->n;
     double *ra = malloc(n * sizeof *ra), *rv = malloc(n * sizeof *rv), *rx = malloc(n * sizeof *rx);
-    double *ra2 = malloc(n * sizeof *ra2), *lo = malloc(n * sizeof *lo);
+    double *ra2 = malloc(n * sizeof *ra2), *lo = malloc(n * sizeof *lo), *rb = malloc(n * sizeof *rb);
     const ext_t *ce[DIAG_MAX_CAND];
     diag_sim_t s;
     memset(&s, 0, sizeof s);
-    if (!ra || !rv || !rx || !ra2 || !lo || diag_sim_alloc(&s, n)) goto fail;
+    if (!ra || !rv || !rx || !ra2 || !lo || !rb || diag_sim_alloc(&s, n)) goto fail;
     if (diag_sim_alloc(&r->sim_base, n) || diag_sim_alloc(&r->sim_aug, n)) goto fail;
     if (diag_fit_base(&r->base, p)) goto fail;
 
@@ -161,7 +196,11 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
      * (150-900 Hz) barely reaches it. Without a pre-impact record, the
      * residual above the band stands in (an overestimate). */
     r->noise_low_g = (r->sigma_pre_g > 0 ? r->sigma_pre_g : r->sigma_hf_g) * p->low_ratio;
-    r->misfit = r->rms_low_g > DIAG_LOW_FACTOR * r->noise_low_g;
+    /* white noise there is chi-square on the band's own independent samples
+     * (about 4 in 0.16 s, not 2 * 40 Hz * T): its 99th percentile */
+    r->n_eff_low = (double)n * diag_neff_ratio_low(1 / p->dt_s, DIAG_CFC, DIAG_SPLIT_HZ);
+    r->low_factor = sqrt(diag_chi2_quantile(r->n_eff_low, DIAG_Z_TEST) / r->n_eff_low);
+    r->misfit = r->rms_low_g > r->low_factor * r->noise_low_g;
     r->t_mc = r->sim_base.t_mc;
     r->t_sep = r->sim_base.t_sep;
     double scale[3] = {fmax(peak, 1e-9), p->v0_ms, fmax(dmax, 1e-9)};
@@ -169,6 +208,14 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
 
     int k0 = diag_n_free(r->base.kind);
     double ic0 = diag_ic(ssr0, n, r->n_eff, k0), t_end = (double)n * p->dt_s;
+    /* the band below the structural ringing: ringing is correlated noise a
+     * flexible extension can partly follow, so evidence counted there only
+     * is physics (its own N_eff: fewer independent samples than the CFC band) */
+    size_t w_ring = (size_t)lround(1 / (p->dt_s * DIAG_RING_HZ)) | 1;
+    double n_eff_band = (double)n * diag_neff_ratio_band(1 / p->dt_s, DIAG_CFC, DIAG_RING_HZ), ssr_b0 = 0;
+    diag_smooth(ra, n, w_ring, rb);
+    for (size_t j = 0; j < n; j++) ssr_b0 += rb[j] * rb[j];
+    double ic_b0 = diag_ic(ssr_b0, n, n_eff_band, k0);
     for (int i = 0; i < r->n_cand; i++) {
         diag_cand_t *c = &r->cand[i];
         const ext_t *e = ce[i];
@@ -184,6 +231,10 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
         }
         c->ssr = ssr;
         c->rmse_g = sqrt(ssr / (double)n);
+        double ssr_b = 0;
+        diag_smooth(ra2, n, w_ring, lo);
+        for (size_t j = 0; j < n; j++) ssr_b += lo[j] * lo[j];
+        c->delta_ic_band = diag_ic(ssr_b, n, n_eff_band, diag_n_free(e->kind)) - ic_b0;
         c->delta_ic = diag_ic(ssr, n, r->n_eff, diag_n_free(e->kind)) - ic0;
         c->gain_in_region = gain > 0 ? gain_in / gain : 0;
         int np = e->kind->n_params - EXT_N_BASE;
@@ -203,10 +254,25 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
             c->valid = 0;
             c->why_not = "the improvement lies outside where its physics acts";
         }
+        else if (!(c->delta_ic_band < 0)) {
+            /* all its evidence lies in the structural ringing band */
+            c->valid = 0;
+            c->why_not = "no improvement below the structural ringing band";
+        } else if (pinned(&c->model, p)) {
+            /* a search range's edge is no physical value: the extension bends
+             * to its limit to imitate something else */
+            c->valid = 0;
+            c->why_not = "a parameter sits on its search bound";
+        } else if (e->region == EXT_AFTER_SEP && !offset_significant(c, ra2, n, p, &s, t_end)) {
+            c->valid = 0;
+            c->why_not = "the offset is within the noise of the record's mean";
+        }
     }
     /* restraint_slack hook (ext_restraint_slack.h): two channels, its own base */
-    if (p->occ_a_g && r->n_cand < DIAG_MAX_CAND && !diag_occ_candidate(p, &r->base, &r->cand[r->n_cand], &r->occ))
+    if (p->occ_a_g && r->n_cand < DIAG_MAX_CAND && !diag_occ_candidate(p, &r->base, &r->cand[r->n_cand], &r->occ)) {
+        diag_occ_rebase(r->occ, r->cand, r->n_cand, n, r->n_eff, ic0);
         r->n_cand++;
+    }
     qsort(r->cand, (size_t)r->n_cand, sizeof r->cand[0], cmp_cand);
 
     for (int i = 0; i < r->n_cand; i++)
@@ -228,7 +294,7 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
         double low_aug = sqrt(s3 / (double)n), nl2 = r->noise_low_g * r->noise_low_g;
         double excess = r->rms_low_g * r->rms_low_g - nl2;
         r->excess_explained = excess > 0 ? fmax(0, fmin(1, (r->rms_low_g * r->rms_low_g - low_aug * low_aug) / excess)) : 1;
-        r->complete = c->rmse_g <= DIAG_NOISE_FACTOR * r->sigma_g && low_aug <= DIAG_LOW_FACTOR * r->noise_low_g;
+        r->complete = c->rmse_g <= DIAG_NOISE_FACTOR * r->sigma_g && low_aug <= r->low_factor * r->noise_low_g;
     } else {
         r->augmented = r->base;
         diag_simulate(&r->augmented, p, &r->sim_aug);
@@ -238,11 +304,11 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
     compare(&r->after, p, &r->sim_aug);
     r->rebound_after_kmh = rebound_kmh(r->sim_aug.v_ms, n);
     sentence(r, p);
-    free(ra); free(rv); free(rx); free(ra2); free(lo);
+    free(ra); free(rv); free(rx); free(ra2); free(lo); free(rb);
     diag_sim_free(&s);
     return 0;
 fail:
-    free(ra); free(rv); free(rx); free(ra2); free(lo);
+    free(ra); free(rv); free(rx); free(ra2); free(lo); free(rb);
     diag_sim_free(&s);
     diag_result_free(r);
     return -1;

@@ -16,10 +16,18 @@
  *      improves where its physics acts (after maximum crush, after the gap
  *      closes, ...), and, for an offset, a quarter of the improvement lies
  *      after separation. Improvement elsewhere is expected: with the physics
- *      added, the base parameters stop compensating for it;
+ *      added, the base parameters stop compensating for it. It must also
+ *      improve the band below the structural ringing (delta BIC < 0 on the
+ *      residual through a moving average with its null at DIAG_RING_HZ, on
+ *      that band's N_eff): ringing is correlated noise a flexible extension
+ *      can follow. A parameter on its search bound (a range's edge, not a
+ *      physical limit) is no identification. An offset must stand out of
+ *      the noise: offset / (batch-means se of the residual's mean after
+ *      separation) beyond Student's t at 1%;
  *   6. name the best valid candidate with delta BIC < DIAG_DELTA_IC; without
  *      one, the finding is `unexplained` when the base residual below
- *      DIAG_SPLIT_HZ exceeds the noise there (the misfit test), else `none`.
+ *      DIAG_SPLIT_HZ exceeds the noise there (the misfit test: chi-square at
+ *      1% on that band's own N_eff, about 4 in 0.16 s), else `none`.
  *      (Gating the naming on the misfit test too cost detections of real
  *      effects in the proof without removing a false alarm.)
  * Pure helpers (stats, windows) are separate so they can be tested against
@@ -36,11 +44,15 @@
 
 #define DIAG_CFC 60
 #define DIAG_SPLIT_HZ 40.0       /* residual above this is noise to a lumped model */
+#define DIAG_RING_HZ 150.0       /* lowest structural ringing (sensor mounts, body panels): a moving
+                                    average over its period has its first null there */
 #define DIAG_DELTA_IC (-6.0)     /* "strong" evidence on the BIC scale (Kass-Raftery) */
 #define DIAG_NOISE_FACTOR 1.5    /* residual rms within this many sigma = noise */
-#define DIAG_LOW_FACTOR 1.5      /* low-band residual above this many noise rms = misfit: the
-                                    99th percentile of the rms of ~13 independent normal samples
-                                    (2 * 40 Hz * 0.16 s) is 1.46 sigma */
+#define DIAG_Z_TEST 2.326       /* one-sided 1% normal quantile: the misfit test (chi-square on the
+                                    low band's N_eff) and the offset's t-test (on batch means) */
+#define DIAG_BLOCK_S 0.01        /* batch-means block: twice the CFC 60 noise's correlation time */
+#define DIAG_PIN_TOL 0.002       /* share of a parameter's range (log range for MP_LOG) that counts as
+                                    sitting on its bound */
 #define DIAG_MIN_IN_REGION 0.25  /* sensor_offset: least share of the SSR drop after separation */
 #define DIAG_MAX_WIN 16
 #define DIAG_MAX_CAND 12
@@ -65,6 +77,28 @@ int diag_lowpass(const double *x, size_t n, size_t w, double *out);
 /* Rms ratio of white noise through the CFC filter and then diag_lowpass
  * over one period of f_hz, to white noise through the CFC filter alone. */
 double diag_low_ratio_cfc(double fs_hz, int cfc, double f_hz);
+
+/* N_eff per sample of white noise through the CFC filter and then
+ * diag_lowpass over one period of f_hz: the independent samples of the band
+ * the misfit test looks at (~0.56 fs/f_hz of them per second). */
+double diag_neff_ratio_low(double fs_hz, int cfc, double f_hz);
+
+/* The same through one moving average over a period of f_hz instead: the
+ * band below the structural ringing when f_hz = DIAG_RING_HZ. */
+double diag_neff_ratio_band(double fs_hz, int cfc, double f_hz);
+
+/* Quantile of chi-square with nu degrees of freedom at the normal quantile z
+ * (Wilson-Hilferty; within 1% for nu >= 3). */
+double diag_chi2_quantile(double nu, double z);
+
+/* Quantile of Student's t with nu degrees of freedom at the normal quantile
+ * z (Cornish-Fisher to 1/nu^2; 3% low at nu = 5, z = 2.576). */
+double diag_t_quantile(double nu, double z);
+
+/* Standard error of the mean of x[0..n) by batch means over blocks of
+ * `block` samples (at most 64 blocks); *n_blocks gets their count. NAN with
+ * fewer than two blocks. */
+double diag_mean_se(const double *x, size_t n, size_t block, int *n_blocks);
 
 /* Centered moving average of width w samples (odd; shrinks at the ends). */
 void diag_smooth(const double *x, size_t n, size_t w, double *out);
@@ -171,6 +205,7 @@ typedef struct {
     double p_val[DIAG_MAX_EXT_P];
     double ssr, rmse_g;
     double gain_in_region;             /* share of the SSR drop where the physics acts */
+    double delta_ic_band;              /* delta BIC of the residual below DIAG_RING_HZ, on that band's N_eff */
     model_t model;
 } diag_cand_t;
 
@@ -187,7 +222,9 @@ typedef struct {
     metrics_t before, after;
     double sigma_g, sigma_pre_g, sigma_hf_g, n_eff, rmse_base_g;
     double rms_low_g, noise_low_g;     /* base residual below DIAG_SPLIT_HZ, and the noise's share there */
-    int misfit;                        /* rms_low_g > DIAG_LOW_FACTOR * noise_low_g */
+    double n_eff_low, low_factor;      /* independent samples below DIAG_SPLIT_HZ, and the rms ratio
+                                          white noise exceeds there with 1% chance */
+    int misfit;                        /* rms_low_g > low_factor * noise_low_g */
     double excess_explained;           /* share of the excess over noise */
     double rebound_before_kmh, rebound_after_kmh;
     double t_mc, t_sep;

@@ -230,7 +230,10 @@ static void bounds(const model_t *m, const diag_pulse_t *p, int i, double *lo, d
     if (i == 7) { *lo = 0.50 * cm; *hi = 0.95 * cm; }
     if (i == 13) { *lo = 0.05 * v0; *hi = 0.45 * v0; }
     if (i == 14) { *lo = 0.50 * v0; *hi = 0.95 * v0; }
-    if (!strcmp(q->name, "compartment_mass_kg")) *hi = fmin(*hi, 0.95 * m->p[0]);
+    /* the passenger compartment is most of a car (the front structure with
+     * the engine is 20-50%): a light "compartment" on a spring is a sensor
+     * mount, not this extension */
+    if (!strcmp(q->name, "compartment_mass_kg")) { *lo = fmax(*lo, 0.3 * m->p[0]); *hi = fmin(*hi, 0.95 * m->p[0]); }
     if (!strcmp(q->name, "engine_mass_kg")) *hi = fmin(*hi, 0.3 * m->p[0]);
 }
 

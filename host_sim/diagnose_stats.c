@@ -1,6 +1,7 @@
 /* diagnose_stats.c - effective sample count, information criterion, noise. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 #include "diagnose.h"
 #include "j211.h"
 
@@ -90,3 +91,65 @@ double diag_low_ratio_cfc(double fs_hz, int cfc, double f_hz)
     return r;
 }
 
+
+/* N_eff ratio of white noise through the CFC filter and then `passes`
+ * moving averages of one period of f_hz (the impulse response of the chain) */
+static double neff_ratio_chain(double fs_hz, int cfc, double f_hz, int passes)
+{
+    size_t n = (size_t)(0.4 * fs_hz) | 1, w = (size_t)lround(fs_hz / f_hz) | 1;
+    double *x = calloc(n, sizeof *x), *y = calloc(n, sizeof *y), r = 1;
+    if (x && y) {
+        x[n / 2] = 1;
+        if (!j211_filter(x, x, n, fs_hz, cfc, J211_SAE)) {
+            for (int k = 0; k < passes; k++) {
+                diag_smooth(x, n, w, y);
+                memcpy(x, y, n * sizeof *x);
+            }
+            r = diag_neff_ratio(x, n);
+        }
+    }
+    free(x);
+    free(y);
+    return r > 1 ? 1 : r;
+}
+
+double diag_neff_ratio_low(double fs_hz, int cfc, double f_hz) { return neff_ratio_chain(fs_hz, cfc, f_hz, 3); }
+
+double diag_neff_ratio_band(double fs_hz, int cfc, double f_hz) { return neff_ratio_chain(fs_hz, cfc, f_hz, 1); }
+
+double diag_chi2_quantile(double nu, double z)
+{
+    /* Wilson-Hilferty: (chi2/nu)^(1/3) is close to normal, mean 1 - 2/(9 nu),
+     * variance 2/(9 nu) */
+    if (!(nu > 0)) return NAN;
+    double a = 2 / (9 * nu), c = 1 - a + z * sqrt(a);
+    return nu * c * c * c;
+}
+
+double diag_t_quantile(double nu, double z)
+{
+    /* Cornish-Fisher expansion of Student's t in 1/nu around the normal z */
+    if (!(nu > 0)) return NAN;
+    double z3 = z * z * z, z5 = z3 * z * z;
+    return z + (z3 + z) / (4 * nu) + (5 * z5 + 16 * z3 + 3 * z) / (96 * nu * nu);
+}
+
+double diag_mean_se(const double *x, size_t n, size_t block, int *n_blocks)
+{
+    /* batch means: blocks longer than the noise's correlation are nearly
+     * independent, so the spread of their means measures the error of the
+     * overall mean whatever the noise's spectrum */
+    size_t nb = block ? n / block : 0;
+    *n_blocks = (int)nb;
+    if (nb < 2) return NAN;
+    double m[64], s = 0;
+    if (nb > 64) nb = 64, block = n / 64;
+    *n_blocks = (int)nb;
+    for (size_t b = 0; b < nb; b++) {
+        double t = 0;
+        for (size_t i = 0; i < block; i++) t += x[b * block + i];
+        m[b] = t / (double)block;
+    }
+    s = diag_std(m, nb);
+    return s / sqrt((double)nb);
+}

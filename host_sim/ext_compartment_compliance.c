@@ -2,15 +2,19 @@
  * (mass_kg - compartment_mass_kg) carries the crush law, the compartment is
  * joined to it by a spring of natural frequency frequency_hz (on the reduced
  * mass, 10% damping), and the sensor sits on the compartment. The range
- * stops at 120 Hz, below the structural ringing (150-900 Hz) that every
- * CFC 60 record carries: a link resonance up there would fit noise. */
+ * stops at 150 Hz, where the structural ringing band begins (DIAG_RING_HZ):
+ * a link resonating in that band is the same dynamics as a sensor-mount
+ * mode (the sensor seeing the pulse through a second-order system), so no
+ * record can tell the two apart; a fit pinned at the top is rejected as no
+ * identification (diagnose.c). In the proof a 357 Hz link "explained" a
+ * held-out control's 331 Hz ringing. */
 #include <math.h>
 #include <stdio.h>
 #include "ext.h"
 
 #define ZETA 0.1
 static const model_param_t params[] = {EXT_PWLPM_PARAMS, {"compartment_mass_kg", 20, 5000, MP_LOG},
-                                       {"frequency_hz", 5, 120, MP_LOG}};
+                                       {"frequency_hz", 5, 150, MP_LOG}};
 extern const model_kind_t model_pwlpm;
 
 static int build(const double *p, model_sys_t *sys, char *err, unsigned long errlen)
@@ -39,10 +43,10 @@ const model_kind_t model_compartment_compliance = {
 
 static int start(int i, double mass_kg, double dmax_m, double *ext)
 {
-    static const double f[] = {20, 35, 55, 75, 100};
+    static const double f[] = {20, 35, 55, 75, 100, 135};
     (void)dmax_m;
-    if (i < 5) { ext[0] = 0.75 * mass_kg; ext[1] = f[i]; }
-    return 5;
+    if (i < 6) { ext[0] = 0.75 * mass_kg; ext[1] = f[i]; }
+    return 6;
 }
 
 const ext_t ext_compartment_compliance = {&model_compartment_compliance, EXT_CONTACT, start, NULL, 0};

@@ -25,6 +25,34 @@ int main(void)
     CHECK_NEAR(diag_ic(2, 100, 10, 3), 10 * log(0.02) + 3 * log(10.0), 1e-12, "BIC on N_eff");
     CHECK(diag_ic(1, 100, 30, 14) - diag_ic(1, 100, 30, 12) > 0, "extra parameters cost at equal SSR");
 
+    /* the misfit test's band: CFC 60 then three w-point moving averages; for
+     * w >> the CFC's memory the chain is the quadratic B-spline, whose
+     * integral of squares is 11/20, so N_eff / N = 0.55 / w (w = 251 at
+     * 10 kHz, 501 at 20 kHz) */
+    CHECK_REL(diag_neff_ratio_low(10000, 60, 40), 0.55 / 251, 0.03, "N_eff ratio below 40 Hz at 10 kHz");
+    CHECK_REL(diag_neff_ratio_low(20000, 60, 40), 0.55 / 501, 0.03, "N_eff ratio below 40 Hz at 20 kHz");
+    /* one moving average over 1/150 s after CFC 60: no closed form, but it
+     * lies between the CFC's own ratio and the boxcar's 1/w (both filters) */
+    double rb = diag_neff_ratio_band(10000, 60, 150);
+    CHECK(rb < diag_neff_ratio_cfc(10000, 60) && rb < 1.0 / 67 && rb > 0.5 / 67, "N_eff ratio below 150 Hz %g", rb);
+    /* quantiles against published tables (Abramowitz-Stegun 26.7, 26.9):
+     * chi2 0.99 with 4 and 10 dof 13.277, 23.209; t 0.99 with 5, 10, 30 dof
+     * 3.365, 2.764, 2.457 */
+    CHECK_REL(diag_chi2_quantile(4, 2.326348), 13.277, 0.01, "chi2 0.99 quantile, 4 dof");
+    CHECK_REL(diag_chi2_quantile(10, 2.326348), 23.209, 0.005, "chi2 0.99 quantile, 10 dof");
+    CHECK_REL(diag_t_quantile(5, 2.326348), 3.365, 0.03, "t 0.99 quantile, 5 dof");
+    CHECK_REL(diag_t_quantile(10, 2.326348), 2.764, 0.01, "t 0.99 quantile, 10 dof");
+    CHECK_REL(diag_t_quantile(30, 2.326348), 2.457, 0.002, "t 0.99 quantile, 30 dof");
+    /* batch means by hand: blocks of 2 of {1,3, 2,4, 6,8} have means 2, 3, 7,
+     * std sqrt(7), so se = sqrt(7/3); one block is too few */
+    {
+        double y[6] = {1, 3, 2, 4, 6, 8};
+        int nb;
+        CHECK_NEAR(diag_mean_se(y, 6, 2, &nb), sqrt(7.0 / 3), 1e-12, "batch-means standard error");
+        CHECK(nb == 3, "three blocks, got %d", nb);
+        CHECK(isnan(diag_mean_se(y, 6, 6, &nb)), "one block: no standard error");
+    }
+
     /* rms above 40 Hz of 3 + 0.5 sin(2 pi 500 t): the sine's rms 0.5/sqrt 2 */
     enum { N = 4000 };
     static double x[N], ra[N], zero[N];

@@ -106,6 +106,13 @@ int diag_occ_add(diag_pulse_t *p, const record_t *r, double occupant_kg, char *e
 
 void diag_occ_free(struct diag_occ *o) { free(o); }
 
+void diag_occ_rebase(const struct diag_occ *o, diag_cand_t *c, int n_cand, size_t n, double n_eff, double ic0)
+{
+    double ic = diag_ic(o->ssr_vehicle_base, n, n_eff, o->k_base);
+    if (!(ic < ic0)) return;
+    for (int i = 0; i < n_cand; i++) c[i].delta_ic += ic0 - ic;
+}
+
 void diag_occ_describe(const struct diag_occ *o, const double *v, char *buf, size_t len)
 {
     char where[96] = "exceeds the noise in no window";
@@ -322,6 +329,8 @@ int diag_occ_candidate(const diag_pulse_t *p, const model_t *vehicle_base, diag_
     o->rmse_before_g = sqrt(sbo / dn);
     o->rmse_after_g = sqrt(sao / dn);
     o->t_taken_s = av.t_event;
+    o->ssr_vehicle_base = sbv;
+    o->k_base = k0;
 
     /* where the improvement lies: the occupant channel's share of the
      * criterion's drop, and the share of that channel's SSR drop from impact

@@ -37,6 +37,8 @@ struct diag_occ {
     double rmse_before_g, rmse_after_g;   /* occupant channel, base and augmented */
     double t_taken_s;                     /* slack taken up (augmented model), NAN if never */
     double share_occupant;                /* the occupant channel's share of the criterion's drop */
+    double ssr_vehicle_base;              /* g^2, vehicle channel of the two-channel base */
+    int k_base;                           /* its free parameters */
     int n_win;
     diag_window_t win[DIAG_MAX_WIN];      /* mismatch windows of the occupant channel (base fit) */
 };
@@ -51,6 +53,13 @@ int diag_occ_add(diag_pulse_t *p, const record_t *r, double occupant_kg, char *e
 int diag_occ_candidate(const diag_pulse_t *p, const model_t *vehicle_base, diag_cand_t *c, struct diag_occ **out);
 
 void diag_occ_free(struct diag_occ *o);
+
+/* With the occupant channel given, the occupant is known physics: the
+ * vehicle-channel candidates c[0..n_cand) are scored against the better of
+ * the single-mass base (criterion ic0 on the vehicle channel, n samples,
+ * n_eff) and the two-channel base's vehicle channel, so that an extension
+ * cannot win by imitating the occupant's load on the vehicle. */
+void diag_occ_rebase(const struct diag_occ *o, diag_cand_t *c, int n_cand, size_t n, double n_eff, double ic0);
 
 /* The finding in words from o and the candidate's params v (slack_m,
  * restraint_frequency_hz, restraint_zeta, slack_taken_up_s). */

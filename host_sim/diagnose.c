@@ -27,7 +27,9 @@ static int in_region(const ext_t *e, const diag_sim_t *s, double t, double t_end
     case EXT_AFTER_MC: return t >= s->t_mc;
     case EXT_AFTER_SEP: return s->t_sep < t_end - 0.01 ? t >= s->t_sep : 1;
     case EXT_CONTACT: return t <= s->t_sep + 0.01;
-    case EXT_AFTER_EVENT: return !isnan(s->t_event) && t >= s->t_event - 0.002;
+    case EXT_AFTER_EVENT: /* without its event (the gap never closes) the added mass still acts
+                             through its mounts while the body is in contact */
+        return isnan(s->t_event) ? t <= s->t_sep + 0.01 : t >= s->t_event - 0.002;
     default: return 1;
     }
 }
@@ -79,6 +81,9 @@ static void describe(diag_result_t *r, const diag_cand_t *c, char *buf, size_t l
     if (!strcmp(c->effect, "unloading_hysteresis"))
         snprintf(buf, len, "elastic-plastic unloading with an unloading stiffness %.1f times the loading one "
                  "(permanent crush %.1f cm)", v[0], 100 * v[1]);
+    else if (!strcmp(c->effect, "secondary_mass_impact") && isnan(c->t_event))
+        snprintf(buf, len, "an engine mass of %.0f kg on %.1f Hz mounts that never reaches the barrier (gap over "
+                 "%.1f cm)", v[1], v[2], 100 * v[0]);
     else if (!strcmp(c->effect, "secondary_mass_impact"))
         snprintf(buf, len, "an engine mass of %.0f kg on %.1f Hz mounts striking the barrier after a %.1f cm gap",
                  v[1], v[2], 100 * v[0]);
@@ -245,8 +250,8 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
         c->n_p += ext_derived(e, c->model.p, s.dmax_m, c->p_name + c->n_p, c->p_val + c->n_p,
                               DIAG_MAX_EXT_P - c->n_p);
         c->valid = 1;
-        if (e->event && isnan(s.t_event)) { c->valid = 0; c->why_not = "its event never happens"; }
-        else if (gain <= 0) { c->valid = 0; c->why_not = "no improvement"; }
+        c->t_event = s.t_event;
+        if (gain <= 0) { c->valid = 0; c->why_not = "no improvement"; }
         else if (gain_in <= 0) { c->valid = 0; c->why_not = "no improvement where its physics acts"; }
         else if (e->region == EXT_AFTER_SEP && len_in < (double)n && c->gain_in_region < DIAG_MIN_IN_REGION) {
             /* an offset shows after separation, where the body is at rest; a

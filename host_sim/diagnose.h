@@ -12,10 +12,10 @@
  *      each window's crash phase and the quantity it shows most in;
  *   5. refit every catalogue extension (host_sim/ext_*.c) with the base
  *      parameters free and score it by BIC on N_eff; a candidate counts only
- *      when its event happens (the engine reaches the barrier), the fit
- *      improves where its physics acts (after maximum crush, after the gap
- *      closes, ...), and, for an offset, a quarter of the improvement lies
- *      after separation. Improvement elsewhere is expected: with the physics
+ *      when the fit improves where its physics acts (after maximum crush,
+ *      after the gap closes or, when it never closes, during contact, where
+ *      the engine acts through its mounts) and, for an offset, a quarter of
+ *      the improvement lies after separation. Improvement elsewhere is expected: with the physics
  *      added, the base parameters stop compensating for it. It must also
  *      improve the band below the structural ringing (delta BIC < 0 on the
  *      residual through a moving average with its null at DIAG_RING_HZ, on
@@ -205,6 +205,7 @@ typedef struct {
     double p_val[DIAG_MAX_EXT_P];
     double ssr, rmse_g;
     double gain_in_region;             /* share of the SSR drop where the physics acts */
+    double t_event;                    /* the extension's event (the engine strikes), NAN if never */
     double delta_ic_band;              /* delta BIC of the residual below DIAG_RING_HZ, on that band's N_eff */
     model_t model;
 } diag_cand_t;

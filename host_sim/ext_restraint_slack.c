@@ -345,6 +345,7 @@ int diag_occ_candidate(const diag_pulse_t *p, const model_t *vehicle_base, diag_
     double dv = log(sav / sbv), dof = log(sao / sbo);
     o->share_occupant = dof < 0 ? dof / (dof + fmin(dv, 0)) : 0;
     c->gain_in_region = gain > 0 ? gain_in / gain : 0;
+    c->delta_ic_band = NAN; /* the band test is the vehicle-channel candidates' (diagnose.c) */
     c->n_p = 4;
     c->p_name[0] = "slack_m";                c->p_val[0] = aug.p[I_SLACK];
     c->p_name[1] = "restraint_frequency_hz"; c->p_val[1] = aug.p[I_FREQ];

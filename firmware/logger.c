@@ -347,6 +347,11 @@ static void report_predictions(logger_t *lg)
         r->pred[i] = *predict_get(&lg->pred, i);
         r->pred[i].t_max_crush_s += r->trigger_time_s;
     }
+    r->n_forecasts = predict_made(&lg->pred);
+    if (r->n_forecasts) {
+        r->pred_latest = *predict_latest(&lg->pred);
+        r->pred_latest.t_max_crush_s += r->trigger_time_s;
+    }
 }
 
 /* Report step 5: the summary words of the event record. */
@@ -378,13 +383,15 @@ static void serialise(logger_t *lg)
     w[LREC_PULSE_N] = r->pulse_n;
     w[LREC_PULSE_DECIM] = r->pulse_decim;
     w[LREC_N_PRED] = r->n_pred;
-    for (int i = 0; i < PREDICT_MAX; i++) {
-        const predict_result_t *p = &r->pred[i];
-        w[LREC_PRED + 4 * i + 0] = float_bits(p->at_s);
-        w[LREC_PRED + 4 * i + 1] = float_bits(p->max_crush_m);
-        w[LREC_PRED + 4 * i + 2] = float_bits(p->t_max_crush_s);
-        w[LREC_PRED + 4 * i + 3] = float_bits(p->asi);
+    for (int i = 0; i <= PREDICT_MAX; i++) {   /* the reported ones, then the latest */
+        const predict_result_t *p = i < PREDICT_MAX ? &r->pred[i] : &r->pred_latest;
+        uint32_t *o = w + (i < PREDICT_MAX ? LREC_PRED + 4 * i : LREC_PRED_LATEST);
+        o[0] = float_bits(p->at_s);
+        o[1] = float_bits(p->max_crush_m);
+        o[2] = float_bits(p->t_max_crush_s);
+        o[3] = float_bits(p->asi);
     }
+    w[LREC_N_FORECASTS] = r->n_forecasts;
     lg->words[0] = LOGGER_REC_MAGIC;
     lg->words[1] = LOGGER_REC_VERSION | (uint32_t)LOGGER_REC_WORDS << 16;
     lg->words[2] = lg->seq;
@@ -618,13 +625,15 @@ int logger_rec_decode(const uint8_t *bytes, uint32_t n, logger_report_t *rep,
     rep->pulse_decim = get_le32(w + 4 * LREC_PULSE_DECIM);
     uint32_t np = get_le32(w + 4 * LREC_N_PRED);
     rep->n_pred = (uint8_t)(np > PREDICT_MAX ? PREDICT_MAX : np);
-    for (int i = 0; i < PREDICT_MAX; i++) {
-        predict_result_t *p = &rep->pred[i];
-        p->at_s = bits_float(get_le32(w + 4 * (LREC_PRED + 4 * i + 0)));
-        p->max_crush_m = bits_float(get_le32(w + 4 * (LREC_PRED + 4 * i + 1)));
-        p->t_max_crush_s = bits_float(get_le32(w + 4 * (LREC_PRED + 4 * i + 2)));
-        p->asi = bits_float(get_le32(w + 4 * (LREC_PRED + 4 * i + 3)));
+    for (int i = 0; i <= PREDICT_MAX; i++) {
+        predict_result_t *p = i < PREDICT_MAX ? &rep->pred[i] : &rep->pred_latest;
+        const uint8_t *q = w + 4 * (i < PREDICT_MAX ? LREC_PRED + 4 * i : LREC_PRED_LATEST);
+        p->at_s = bits_float(get_le32(q));
+        p->max_crush_m = bits_float(get_le32(q + 4));
+        p->t_max_crush_s = bits_float(get_le32(q + 8));
+        p->asi = bits_float(get_le32(q + 12));
     }
+    rep->n_forecasts = get_le32(w + 4 * LREC_N_FORECASTS);
     for (uint32_t i = 0; pulse_out && i < pulse_n && i < pulse_cap; i++) {
         int16_t v = (int16_t)(uint16_t)(pulse[2 * i] | pulse[2 * i + 1] << 8);
         pulse_out[i] = (cs_real)((double)v * LOGGER_PULSE_LSB_G);

@@ -85,7 +85,7 @@ enum {
 };
 
 #define LOGGER_REC_MAGIC   0x56455343u  /* "CSEV" little-endian */
-#define LOGGER_REC_VERSION 1u
+#define LOGGER_REC_VERSION 2u  /* 2: forecast count and latest forecast */
 #define LOGGER_SLOT_BYTES  4096u
 #define LOGGER_PULSE_HZ    1000         /* decimated pulse rate (target) */
 #define LOGGER_PULSE_LSB_G 0.01         /* g per pulse count: +-327 g */
@@ -136,8 +136,10 @@ typedef struct {
     cs_real delay_s;         /* filter delay taken off the times */
     uint32_t pulse_n;        /* pulse samples in the event record */
     uint32_t pulse_decim;
-    uint8_t n_pred;          /* predictions made (predict.h) */
+    uint8_t n_pred;          /* reported predictions (predict.h: at 10, 20, 30 ms) */
     predict_result_t pred[PREDICT_MAX];
+    uint32_t n_forecasts;    /* forecasts completed in the event (0: pred_latest unset) */
+    predict_result_t pred_latest; /* the latest completed forecast */
 } logger_report_t;
 
 /* Summary words of the event record (after the 4 header words). */
@@ -148,7 +150,9 @@ enum {
     LREC_DELTA_V, LREC_MAX_CRUSH, LREC_T_MAX_CRUSH, LREC_PEAK, LREC_T_PEAK,
     LREC_REBOUND, LREC_DELAY, LREC_PULSE_N, LREC_PULSE_DECIM, LREC_N_PRED,
     LREC_PRED, /* PREDICT_MAX x (at_s, max_crush_m, t_max_crush_s, asi) */
-    LREC_SUMMARY_WORDS = LREC_PRED + 4 * PREDICT_MAX
+    LREC_N_FORECASTS = LREC_PRED + 4 * PREDICT_MAX,
+    LREC_PRED_LATEST, /* the latest forecast, same 4 words */
+    LREC_SUMMARY_WORDS = LREC_PRED_LATEST + 4
 };
 #define LOGGER_REC_WORDS (4 + LREC_SUMMARY_WORDS)
 #define LOGGER_PULSE_MAX ((LOGGER_SLOT_BYTES - 4u * LOGGER_REC_WORDS) / 2u)

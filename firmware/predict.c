@@ -13,6 +13,9 @@ void predict_reset(predict_t *p)
     p->hist_next = 0;
     p->next = 0;
     p->n_done = 0;
+    p->n_made = 0;
+    p->due_j = 0;
+    p->over = 0;
 }
 
 int predict_init(predict_t *p, const lpm_model_t *m, cs_real v0_ms, double fs_hz)
@@ -37,6 +40,9 @@ int predict_init(predict_t *p, const lpm_model_t *m, cs_real v0_ms, double fs_hz
     p->win = (uint32_t)w;
     p->asi_k = (cs_real)(1.0 / (w * g / fs_hz)) / ASI_LIMIT_X_MS2;
     p->h = p->grid_dt / (cs_real)PREDICT_SUBSTEPS;
+    p->every_j = (uint32_t)(PREDICT_EVERY_S / (g / fs_hz) + 0.5);
+    if (p->every_j < 1) p->every_j = 1;
+    p->tick_per_model = p->dt / (p->h * (cs_real)p->spt);
     /* work per tick: PREDICT_WORK element-steps, but never slower than the
      * logger records grid points (see advance) */
     p->spt = PREDICT_WORK / (m->n_elem ? m->n_elem : 1u);
@@ -103,18 +109,39 @@ static void start(predict_t *p, const kin_result_t *r, uint32_t k, cs_real asi_s
         p->best_x = r->max_crush_m;
         p->best_t = r->t_max_crush_s;
     }
-    p->res[p->n_done].at_s = p->s.t;
+    p->cur_at = p->s.t;
+    /* the reported slots whose time this start is the first at or after */
+    p->feeds = 0;
+    while (p->next < PREDICT_MAX && r->t_s + p->dt / 2 >= p->at_s[p->next])
+        p->feeds |= 1u << p->next++;
+    p->due_j = (j / p->every_j + 1) * p->every_j;
     p->busy = 1;
 }
 
 static void finish(predict_t *p)
 {
-    predict_result_t *o = &p->res[p->n_done++];
+    predict_result_t *o = &p->latest;
+    o->at_s = p->cur_at;
     o->max_crush_m = p->best_x;
     o->t_max_crush_s = p->peaked ? p->best_t : p->s.t;  /* horizon reached */
     o->asi = p->asi_max > p->asi_meas ? p->asi_max : p->asi_meas;
+    for (int i = 0; i < PREDICT_MAX; i++)
+        if (p->feeds >> i & 1u) {
+            p->res[i] = *o;
+            p->n_done = i + 1;
+        }
+    p->n_made++;
+    p->end_prev = p->s.t;
     p->busy = 0;
-    p->next++;
+}
+
+/* No element holds the model against the barrier: free flight, the
+ * vehicle's velocity changes no more but for its own masses' exchange. */
+static int off_barrier(const predict_t *p)
+{
+    for (int e = 0; e < p->m->n_elem; e++)
+        if (p->m->elem[e].b == LPM_GROUND && p->s.force[e] != 0) return 0;
+    return 1;
 }
 
 /* n model steps (1, or a whole grid interval in one call); at the end of a
@@ -147,14 +174,14 @@ static int advance(predict_t *p, uint32_t n)
     p->fw[j % ring] = v;
     a = (dv < 0 ? -dv : dv) * p->asi_k;
     if (a > p->asi_max) p->asi_max = a;
-    return (p->peaked && p->s.acc[0] == 0) || p->s.t >= p->t_end;
+    return (p->peaked && off_barrier(p)) || p->s.t >= p->t_end;
 }
 
 void predict_step(predict_t *p, const kin_result_t *r, const asi_t *w)
 {
     uint32_t k;
 
-    if (!p->m || !r->triggered || !r->crush_known || p->next >= PREDICT_MAX)
+    if (!p->m || !r->triggered || !r->crush_known || p->over)
         return;
     k = (uint32_t)(r->t_s / p->dt + (cs_real)0.5);
     if (!p->started || k % p->grid_n == 0) {
@@ -172,8 +199,22 @@ void predict_step(predict_t *p, const kin_result_t *r, const asi_t *w)
         }
         return;
     }
-    if (k % p->grid_n == 0 && r->t_s + p->dt / 2 >= p->at_s[p->next])
-        start(p, r, k, asi_max(w));
+    if (k % p->grid_n || k / p->grid_n < p->due_j)
+        return;
+    if ((p->next >= PREDICT_MAX && r->crush_done) || r->t_s >= (cs_real)PREDICT_HORIZON_S) {
+        p->over = 1;   /* the measured crush has peaked, or the horizon: nothing left to forecast */
+        return;
+    }
+    /* a forecast that would still run when the next reported one is due
+     * is skipped (its duration estimated from where the previous one
+     * ended), so that the reported ones start on time */
+    if (p->n_made && p->next < PREDICT_MAX &&
+        r->t_s + (p->end_prev - r->t_s) * p->tick_per_model + p->grid_dt > p->at_s[p->next] + p->dt / 2 &&
+        r->t_s + p->dt / 2 < p->at_s[p->next]) {
+        p->due_j = (k / p->grid_n / p->every_j + 1) * p->every_j;
+        return;
+    }
+    start(p, r, k, asi_max(w));
 }
 
 int predict_count(const predict_t *p)
@@ -184,4 +225,14 @@ int predict_count(const predict_t *p)
 const predict_result_t *predict_get(const predict_t *p, int i)
 {
     return (i >= 0 && i < p->n_done) ? &p->res[i] : 0;
+}
+
+uint32_t predict_made(const predict_t *p)
+{
+    return p->n_made;
+}
+
+const predict_result_t *predict_latest(const predict_t *p)
+{
+    return p->n_made ? &p->latest : 0;
 }

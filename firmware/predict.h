@@ -2,10 +2,19 @@
  *
  * Given a calibrated vehicle model (lpm.h; mass 0 is the instrumented
  * vehicle) and the impact speed, the logger predicts the final maximum crush,
- * its time and the ASI while the crash is going on: at fixed times after
- * contact (predict_cfg_t.at_s, default 10, 20, 30 ms) it starts the model
- * from the measured state and integrates it forward, a bounded number of
- * steps per tick, until the model's pulse is over.
+ * its time and the ASI while the crash is going on: a forecast starts at the
+ * trigger and then every PREDICT_EVERY_S after contact (5, 10, 15 ms, ...),
+ * each from the measured state at its start, integrating the model forward a
+ * bounded number of steps per tick until the model's pulse is over. One
+ * forecast at a time: one that is due while another runs waits for it (the
+ * next grid point after it finishes), so the work per tick never doubles;
+ * one that would still be running when a reported one (below) is due is
+ * skipped, its duration estimated from where the previous forecast ended.
+ * Forecasts stop once the measured crush has peaked (nothing left to
+ * predict) and the reported ones are done, or PREDICT_HORIZON_S after contact.
+ * Reported: for each at_s (predict_t.at_s, default 10, 20, 30 ms) the
+ * forecast whose start is the first at or after it, the latest completed
+ * forecast, and how many were made.
  *
  * Measured state (kin.h, CFC 180 x axis): time since contact t, crush so far
  * x = kin crush_m, closing velocity v = v0 - p*dv. Every mass of the model
@@ -19,8 +28,9 @@
  * steps (at least 1; 4 for a one-element PWLPM: 2 grid intervals per tick),
  * raised to SUBSTEPS / G at low rates so that a forecast always outruns the
  * measured history it reads. It ends when the vehicle
- * has passed maximum crush and the model's contact force is zero (free
- * flight: no later window can raise the ASI), or at PREDICT_HORIZON_S.
+ * has passed maximum crush and no element to the barrier carries force (free
+ * flight: no later window can raise the ASI, but for the exchange between
+ * the model's own masses, which is not followed), or at PREDICT_HORIZON_S.
  * Maximum crush: the largest grid x; its time where v crosses zero,
  * interpolated within the grid interval (as kin.h does).
  *
@@ -33,9 +43,10 @@
  * the largest forecast window. At 10 kHz the grid windows are exactly the logger's 50 ms windows
  * sampled every 10th sample.
  *
- * A prediction falls due at the first grid point at or after its at_s (or
- * the trigger, if that comes later, or when the previous forecast is
- * finished): at_s in the result is the time it actually started.
+ * A forecast falls due at the first grid point at or after the trigger,
+ * then at the first multiple of PREDICT_EVERY_S after its predecessor's
+ * start (later if that one is still running): at_s in a result is the time
+ * it actually started, so a reported at_s may be later than asked.
  * Per tick: spt model steps; the
  * start of a forecast copies nothing (the window's measured part is read
  * from the history ring); only the trigger tick fills in the grid points
@@ -51,7 +62,8 @@
 #include "kin.h"
 #include "asi.h"
 
-#define PREDICT_MAX 3           /* predictions at 10, 20, 30 ms after contact */
+#define PREDICT_MAX 3           /* reported predictions: at 10, 20, 30 ms after contact */
+#define PREDICT_EVERY_S 0.005   /* a forecast every 5 ms after contact (10 kHz: 5 grid intervals) */
 #define PREDICT_WIN_MAX 64      /* most grid intervals in the 50 ms window */
 #define PREDICT_SUBSTEPS 2      /* model steps per grid interval */
 #define PREDICT_WORK 4          /* element-steps per tick (model steps x elements) */
@@ -74,7 +86,12 @@ typedef struct {
     cs_real h;                 /* model step, grid_dt / PREDICT_SUBSTEPS */
     uint32_t spt;              /* model steps per tick */
     cs_real asi_k;             /* 1 / (W * grid_dt * 12 g) */
-    cs_real at_s[PREDICT_MAX]; /* when the predictions fall due */
+    cs_real at_s[PREDICT_MAX]; /* the reported predictions: first forecast at or after */
+    uint32_t every_j;          /* grid intervals between forecast starts */
+    uint32_t due_j;            /* grid index at or after which the next one starts */
+    int over;                  /* no more forecasts in this event */
+    cs_real tick_per_model;    /* ticks per second of model time, x dt */
+    cs_real end_prev;          /* model time the previous forecast ended */
     /* measured closing velocity on the grid, ring of win + 1, by grid index */
     cs_real hist[PREDICT_WIN_MAX + 1];
     uint32_t hist_next;        /* grid index of the next point to record */
@@ -89,8 +106,12 @@ typedef struct {
     cs_real asi_meas;          /* ASI measured when the forecast started */
     cs_real best_x, best_t, v_prev, asi_max;
     int peaked;                /* passed maximum crush */
-    int next;                  /* the next prediction due */
-    int n_done;
+    cs_real cur_at;            /* start of the forecast in progress */
+    uint32_t feeds;            /* reported slots (bits) it will fill */
+    int next;                  /* the next reported slot to assign */
+    int n_done;                /* reported slots filled */
+    uint32_t n_made;           /* forecasts completed in this event */
+    predict_result_t latest;   /* the latest completed forecast */
     predict_result_t res[PREDICT_MAX];
 } predict_t;
 
@@ -105,11 +126,15 @@ void predict_reset(predict_t *p);
 /* One tick, after kin_step and asi_step: r = the kinematics so far, w = the
  * logger's ASI window, whose maximum (the ASI measured in the event so far)
  * is read only on the tick a forecast starts. Does nothing before the
- * trigger, without v0 (crush unknown), or when all are done. */
+ * trigger, without v0 (crush unknown), or when forecasting is over. */
 void predict_step(predict_t *p, const kin_result_t *r, const asi_t *w);
 
-/* Predictions finished so far (0..PREDICT_MAX), in order of at_s. */
+/* Reported predictions finished so far (0..PREDICT_MAX), in order of at_s. */
 int predict_count(const predict_t *p);
 const predict_result_t *predict_get(const predict_t *p, int i);
+
+/* Forecasts completed in the event, and the latest of them (NULL: none). */
+uint32_t predict_made(const predict_t *p);
+const predict_result_t *predict_latest(const predict_t *p);
 
 #endif

@@ -91,7 +91,14 @@ int report_json(char *buf, size_t n, const logger_report_t *r, const report_meta
         put(&o, "%s{\"at_s\":%.9g,\"max_crush_m\":%.9g,\"t_max_crush_s\":%.9g,\"asi\":%.9g}", i ? "," : "",
             (double)p->at_s, (double)p->max_crush_m, (double)p->t_max_crush_s, (double)p->asi);
     }
-    put(&o, "]");
+    put(&o, "],\"predictions_made\":%lu,\"prediction_latest\":", (unsigned long)r->n_forecasts);
+    if (r->n_forecasts) {
+        const predict_result_t *p = &r->pred_latest;
+        put(&o, "{\"at_s\":%.9g,\"max_crush_m\":%.9g,\"t_max_crush_s\":%.9g,\"asi\":%.9g}",
+            (double)p->at_s, (double)p->max_crush_m, (double)p->t_max_crush_s, (double)p->asi);
+    } else {
+        put(&o, "null");
+    }
     if (ev && !r->crush_known) {
         put(&o, ",\"note\":");
         jstr(&o, no_v0_note);
@@ -158,6 +165,13 @@ int report_text(char *buf, size_t n, const logger_report_t *r, const report_meta
         if (i == 0) put(&o, "\nPredictions (made during the crash)\n");
         put(&o, "  at %4.0f ms     crush %.3f m at %+.4f s, ASI %.3f\n", 1e3 * (double)p->at_s,
             (double)p->max_crush_m, (double)p->t_max_crush_s, (double)p->asi);
+    }
+    if (r->n_forecasts) {
+        const predict_result_t *p = &r->pred_latest;
+        if (r->n_pred == 0) put(&o, "\nPredictions (made during the crash)\n");
+        put(&o, "  latest %4.0f ms crush %.3f m at %+.4f s, ASI %.3f (%lu forecasts, every %.0f ms)\n",
+            1e3 * (double)p->at_s, (double)p->max_crush_m, (double)p->t_max_crush_s, (double)p->asi,
+            (unsigned long)r->n_forecasts, 1e3 * PREDICT_EVERY_S);
     }
     return o.bad ? -1 : (int)o.k;
 }

@@ -114,6 +114,23 @@ truth_check() {
     done <"$W/$1.p"
 }
 truth_check model "$W/truth"
+# the forecasts behind them: the first at the trigger's grid point, then on
+# the 5 ms schedule. The latest started after the 30 ms one, from more
+# measured state: within the truth tolerance above, and at least as close to
+# the logger's own measured crush (1.5 % high, see above) as the 30 ms one
+nm=$(field predictions_made "$W/model.t")
+[ -n "$nm" ] && [ "$nm" -ge 4 ] && pass || flunk "model: $nm forecasts made, want >= 4 (trigger, 10, 20, 30 ms)"
+latest() { sed -n 's/.*"prediction_latest":{\([^}]*\)}.*/\1/p' "$1" | sed -e 's/"[a-z_]*"://g' -e 's/,/ /g'; }
+read la lc lt ls <<EOF2
+$(latest "$W/model.t")
+EOF2
+read _ tc _ tt _ ta <"$W/truth"
+c30=$(sed -n 3p "$W/model.p" | awk '{ print $2 }')
+mcm=$(field max_crush_m "$W/model.t")
+awk -v a="$la" -v l="$lc" -v c="$c30" -v m="$mcm" -v t="$tc" 'BEGIN { d = l - m; if (d < 0) d = -d; e = c - m; if (e < 0) e = -e
+    f = l - t; if (f < 0) f = -f; exit !(a > 0.030 && d <= e && f <= 0.015 * t) }' && pass ||
+    flunk "model: latest forecast at $la s, crush $lc vs the 30 ms one $c30 (measured $mcm, truth $tc)"
+echo "  model: $nm forecasts; latest at $la s: crush $lc m at $lt s, ASI $ls (truth $tc m at $tt s, ASI $ta)"
 # a second known model: Table F.1's car at 64 km/h (above its calibration speed)
 $T/pulse model tests/target/f1.model 64 "$W/f1_64.csv" >"$W/truth64" && pass || flunk "pulse generator (F.1, 64 km/h)"
 case_run f1_64 "$W/f1_64.csv" --v0 64 --model tests/target/f1.model
@@ -132,6 +149,13 @@ awk -v mc="$mc" -v mt="$mt" -v ma="$ma" '{ e = ($2 - mc) / mc; if (e < 0) e = -e
     printf "  NHTSA 10146 + Table F.1 model, at %.3f s: crush %.3f m (measured %.3f, %+.1f%%), time %.4f s (%+.1f ms), ASI %.3f (measured %.3f, %+.1f%%)\n",
            $1, $2, mc, 100 * ($2 - mc) / mc, $3, 1000 * ($3 - mt), $4, ma, 100 * ($4 - ma) / ma }
     END { exit !(err[3] < err[1]) }' "$W/pn" && pass || flunk "nhtsa_f1: the 30 ms prediction is not closer than the 10 ms one"
+read la lc lt ls <<EOF2
+$(latest "$W/nhtsa_f1.t")
+EOF2
+awk -v a="$la" -v c="$lc" -v t="$lt" -v s="$ls" -v mc="$mc" -v mt="$mt" -v ma="$ma" -v n="$(field predictions_made "$W/nhtsa_f1.t")" 'BEGIN {
+    printf "  NHTSA 10146 + Table F.1 model, latest of %d forecasts, at %.3f s: crush %.3f m (%+.1f%%), time %.4f s (%+.1f ms), ASI %.3f (%+.1f%%)\n",
+           n, a, c, 100 * (c - mc) / mc, t, 1000 * (t - mt), s, 100 * (s - ma) / ma; exit !(n >= 4) }' && pass ||
+    flunk "nhtsa_f1: fewer than 4 forecasts"
 
 # exit status: the run completed or not
 sh tests/target/run.sh "$W/none.tape" >/dev/null 2>&1; rc=$?

@@ -29,6 +29,10 @@
 #define V0 (56.0 / 3.6)
 
 static double xs[N], vs[N], acc[N];
+/* every forecast of the last feed(), in order (predict_latest after each) */
+#define FC_MAX 64
+static predict_result_t fc[FC_MAX];
+static int n_fc;
 
 static void model_pwl(lpm_model_t *m, double mass)
 {
@@ -91,6 +95,7 @@ static int feed(predict_t *p, int k_trig, double *max_steps)
     memset(&r, 0, sizeof r);
     r.triggered = 1; r.crush_known = 1; r.pol = -1;
     *max_steps = 0;
+    n_fc = 0;
     for (int k = 0; k < N; k++) {
         cs_real a3[CS_AXES] = {(cs_real)(acc[k] / CS_G), 0, 0};
         asi_step(&w, a3);
@@ -105,6 +110,11 @@ static int feed(predict_t *p, int k_trig, double *max_steps)
         r.t_max_crush_s = (cs_real)tmax;
         double t_before = p->busy ? (double)p->s.t : -1;
         predict_step(p, &r, &w);
+        if ((int)predict_made(p) > n_fc && n_fc < FC_MAX) {
+            CHECK((int)predict_made(p) == n_fc + 1, "one forecast completes at a time");
+            CHECK(!p->busy, "a finished forecast's tick starts no other");
+            fc[n_fc++] = *predict_latest(p);
+        }
         if (t_before >= 0 && p->busy) {
             double steps = ((double)p->s.t - t_before) / (double)p->grid_dt * PREDICT_SUBSTEPS;
             if (steps > *max_steps) *max_steps = steps;
@@ -141,6 +151,31 @@ int main(void)
         CHECK(fabs(o->t_max_crush_s - tr.tm) < 0.0005, "prediction %d time %g vs truth %g (0.5 ms)", i, (double)o->t_max_crush_s, tr.tm);
         CHECK(fabs(o->asi - tr.asi) < 0.01 * tr.asi, "prediction %d ASI %g vs truth %g (1%%)", i, (double)o->asi, tr.asi);
     }
+    /* the schedule: the first at the first grid point after the trigger
+     * (sample 15: 2 ms), then every 5 ms after contact unless one is still
+     * running; each reported one is a forecast, the first at or after its time */
+    CHECK(n_fc >= 4 && fabs(fc[0].at_s - 0.002) < 0.5e-4, "first forecast at the trigger's grid point (%g s, %d made)",
+          n_fc ? (double)fc[0].at_s : -1.0, n_fc);
+    CHECK(predict_made(&p) == (uint32_t)n_fc, "forecast count %u", (unsigned)predict_made(&p));
+    for (int i = 1; i < n_fc; i++) {
+        double t = (double)fc[i].at_s, due = (floor((double)fc[i - 1].at_s * 200 + 1e-3) + 1) / 200;
+        CHECK(t >= due - 0.5e-4, "forecast %d at %g s: not before its due time %g s", i, t, due);
+    }
+    for (int i = 0; i < n; i++) {
+        int f = 0;
+        while (f < n_fc && fc[f].at_s + 0.5e-4 < at_want[i]) f++;
+        CHECK(f < n_fc && memcmp(&fc[f], predict_get(&p, i), sizeof fc[f]) == 0,
+              "reported %d is the first forecast at or after %g s", i, at_want[i]);
+    }
+    CHECK(memcmp(predict_latest(&p), &fc[n_fc - 1], sizeof fc[0]) == 0, "latest = the last forecast");
+    CHECK(fc[n_fc - 1].at_s < tr.tm + 0.0055, "no forecast long after the measured peak (last at %g s)", (double)fc[n_fc - 1].at_s);
+    for (int i = 0; i < n_fc; i++) {
+        printf("  forecast %2d at %.4f s: crush %.4f m at %.4f s, ASI %.4f\n", i, (double)fc[i].at_s,
+               (double)fc[i].max_crush_m, (double)fc[i].t_max_crush_s, (double)fc[i].asi);
+        CHECK(fabs(fc[i].max_crush_m - tr.cm) < 0.005 * tr.cm && fabs(fc[i].asi - tr.asi) < 0.01 * tr.asi,
+              "forecast %d at %g s: crush %g, ASI %g (truth %g, %g)", i, (double)fc[i].at_s,
+              (double)fc[i].max_crush_m, (double)fc[i].asi, tr.cm, tr.asi);
+    }
     CHECK(p.spt == 4, "one element: %d model steps per tick (PREDICT_WORK / 1)", (int)p.spt);
     CHECK(steps <= p.spt + 1e-2, "at most %d model steps per tick (%g)", (int)p.spt, steps);
 
@@ -165,11 +200,45 @@ int main(void)
         CHECK(fabs(o->asi - tr.asi) < 0.01 * tr.asi, "heavy %d ASI %g vs %g", i, (double)o->asi, tr.asi);
     }
 
+    /* convergence with a wrong model (a logger's model is never the car):
+     * the pulse of the 1500 kg car predicted with the same front on an
+     * 1800 kg mass (+20 % energy). The measured state takes over as the
+     * crash unfolds: the error must shrink from the forecast at the trigger
+     * (measured 8.5 %; sqrt(1.2) - 1 = 9.5 % for a linear front) to the last one,
+     * started just before the measured peak (within the 0.5 % step error),
+     * and the reported ones must be ordered the same way. */
+    model_pwl(&m, 1500);
+    truth(&m, 100);
+    tr = outcome();
+    model_pwl(&m, 1800);
+    predict_init(&p, &m, (cs_real)V0, FS);
+    n = feed(&p, 15, &steps);
+    CHECK(n == PREDICT_MAX && n_fc >= 4, "wrong model: %d reported, %d forecasts", n, n_fc);
+    if (n_fc >= 4) {
+        double e0 = fabs(fc[0].max_crush_m - tr.cm) / tr.cm, el = fabs(fc[n_fc - 1].max_crush_m - tr.cm) / tr.cm;
+        for (int i = 0; i < n_fc; i++)
+            printf("  wrong model: forecast %2d at %.4f s: crush %.4f m (truth %.4f, %+.2f %%), ASI %.4f (truth %.4f)\n", i,
+                   (double)fc[i].at_s, (double)fc[i].max_crush_m, tr.cm, 100 * ((double)fc[i].max_crush_m - tr.cm) / tr.cm,
+                   (double)fc[i].asi, tr.asi);
+        CHECK(fabs(fc[0].at_s - 0.002) < 0.5e-4 && e0 > 0.05, "wrong model: the forecast at the trigger is off (%.3f)", e0);
+        CHECK(el < 0.005, "wrong model: the last forecast (at %g s) converged: %.4f", (double)fc[n_fc - 1].at_s, el);
+        for (int i = 1; i < n_fc; i++) {
+            double e = fabs(fc[i].max_crush_m - tr.cm) / tr.cm, ep = fabs(fc[i - 1].max_crush_m - tr.cm) / tr.cm;
+            CHECK(e < ep || e < 0.005, "wrong model: forecast %d error %.4f not above the previous %.4f", i, e, ep);
+        }
+        double er[PREDICT_MAX];
+        for (int i = 0; i < n; i++) er[i] = fabs(predict_get(&p, i)->max_crush_m - tr.cm) / tr.cm;
+        CHECK(er[0] < e0 && er[1] < er[0] && er[2] < er[1], "wrong model: reported errors shrink (%.4f %.4f %.4f %.4f)",
+              e0, er[0], er[1], er[2]);
+    }
+
     /* two elements (an engine mass of 200 kg on a stiff mount behind the
      * vehicle): half the steps per tick, and the forecast still completes.
      * The vehicle's state is measured, the mount's deflection and the engine's
      * own velocity are not (they start equal to the vehicle's): the 16 Hz
-     * mount oscillation is then missed, about 6 % of crush here, so 8 %. */
+     * mount oscillation is then missed, its phase at the start decides the
+     * sign: measured +12 % at the trigger to -11 % at 27 ms, so 13 %; a
+     * forecast started at the measured peak has it exactly (0.5 %). */
     model_pwl(&m, 1300);
     m.n_mass = 2; m.n_elem = 2; m.mass_kg[1] = 200;
     lpm_elem_t *mount = &m.elem[1];
@@ -184,9 +253,13 @@ int main(void)
     n = feed(&p, 15, &steps);
     CHECK(n == PREDICT_MAX, "two elements: three predictions (%d)", n);
     CHECK(steps <= p.spt + 1e-2, "two elements: at most %d model steps per tick (%g)", (int)p.spt, steps);
-    for (int i = 0; i < n; i++)
-        CHECK(fabs(predict_get(&p, i)->max_crush_m - tr.cm) < 0.08 * tr.cm, "two elements %d: crush %g vs %g (8%%)",
-              i, (double)predict_get(&p, i)->max_crush_m, tr.cm);
+    for (int i = 0; i < n_fc; i++)
+        printf("  two elements: forecast %2d at %.4f s: crush %.4f m (truth %.4f) at %.4f s, ASI %.4f (truth %.4f)\n", i,
+               (double)fc[i].at_s, (double)fc[i].max_crush_m, tr.cm, (double)fc[i].t_max_crush_s, (double)fc[i].asi, tr.asi);
+    for (int i = 0; i < n_fc; i++)
+        CHECK(fabs(fc[i].max_crush_m - tr.cm) < 0.13 * tr.cm, "two elements, forecast %d: crush %g vs %g (13%%)",
+              i, (double)fc[i].max_crush_m, tr.cm);
+    CHECK(n_fc > 0 && fabs(fc[n_fc - 1].max_crush_m - tr.cm) < 0.005 * tr.cm, "two elements: the last forecast has the crush");
     /* at 1 kHz the grid is one sample: a forecast must advance at least one
      * grid interval per tick to outrun the history it reads */
     m.n_elem = 8;

@@ -33,7 +33,7 @@ $T/mktape tests/data/nhtsa-10146/v10146.EV5 "$W/nhtsa.tape"
 
 # run NAME TAPE: timer figures -> "ticks avg worst worst_at" (instructions)
 run() {
-    sh tests/target/run.sh "$2" -plugin "$T/insn_plugin.so,out=$W/$1.prof" -d plugin >/dev/null 2>"$W/$1.err"
+    sh tests/target/run.sh "$2" -plugin "$T/insn_plugin.so,out=$W/$1.prof" -d plugin >"$W/$1.json" 2>"$W/$1.err"
     sed -n 's/^target: ticks \([0-9]*\) counts \([0-9]*\) worst \([0-9]*\) at \([0-9]*\) .*/\1 \2 \3 \4/p' "$W/$1.err" |
         awk '{ printf "%d %.1f %d %d\n", $1, 40 * $2 / $1, 40 * $3, $4 }'
 }
@@ -49,6 +49,7 @@ echo "  3-axis pipeline at 10 kHz, $n3 samples, one crash (40 km/h: stops and re
 echo "    instructions per sample (average, timer 0):   $avg3"
 echo "    worst single tick:                            $worst3 (sample $at3, +-40)"
 echo "    with prediction (Table F.1 model): average    $avgp, worst tick $worstp (sample $atp)"
+echo "    forecasts made (one every 5 ms from the trigger): $(sed -n 's/.*"predictions_made":\([0-9]*\).*/\1/p' "$W/three_p.json")"
 echo "    by kind of tick (instructions: ticks, average, worst):"
 for f in three three_p; do
     sed -n 's/^target-ticks: //p' "$W/$f.err" | awk -v f="$f" '{

@@ -16,9 +16,8 @@ for k in trigger_time_s asi asi_time_s delta_v_kmh max_crush_m t_max_crush_s pea
 done
 grep -q '"v0_kmh":57.09' "$tmp/out.json" && pass || flunk "v0 from the EV5 header (57.0900002 in float)"
 grep -q '"mass_kg":1719,' "$tmp/out.json" && pass || flunk "mass from the EV5 header"
-if command -v python3 >/dev/null 2>&1; then
-    python3 -c 'import json,sys; json.load(open(sys.argv[1]))' "$tmp/out.json" && pass || flunk "JSON does not parse"
-fi
+# a JSON parser that is not ours must accept the output (.ci/run installs python3)
+python3 -c 'import json,sys; json.load(open(sys.argv[1]))' "$tmp/out.json" && pass || flunk "JSON does not parse (python3's json)"
 # the curve file names the same test: same report
 $CS replay tests/data/nhtsa-10146/v10146.093 --json >"$tmp/out2.json" 2>/dev/null
 cmp -s "$tmp/out.json" "$tmp/out2.json" && pass || flunk "replay of .093 differs from .EV5"

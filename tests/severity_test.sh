@@ -91,10 +91,8 @@ grep -q '"max_crush_m": [0-9]' "$tmp/s40.json" && pass || flunk "--v0 gives a cr
 asi=$(json_num asi "$tmp/s.json")
 awk -v s="$asi" 'BEGIN {exit !(s > 2.1168 && s < 2.1178)}' && pass || flunk "half-sine ASI: $asi"
 $cs severity "$tmp/p.csv" --json --asi-method 2010 | grep -q '"asi_method": 2010' && pass || flunk "2010 method"
-# python, when present, must accept the JSON
-if command -v python3 >/dev/null 2>&1; then
-    python3 -c 'import json,sys; json.load(open(sys.argv[1]))' "$tmp/s40.json" && pass || flunk "invalid JSON"
-fi
+# a JSON parser that is not ours must accept the output (.ci/run installs python3)
+python3 -c 'import json,sys; json.load(open(sys.argv[1]))' "$tmp/s40.json" && pass || flunk "invalid JSON (python3's json)"
 
 # --- the shipped NHTSA recording
 $cs severity $rec --json > "$tmp/n.json" || flunk "severity of the NHTSA recording"

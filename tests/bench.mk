@@ -8,3 +8,9 @@ $(BUILD)/bench/core_bench: $(CORE_BENCH_SRC) $(wildcard firmware/*.h)
 	    -Ifirmware -DCS_MAX_RATE_HZ=10000 -o $@ $(CORE_BENCH_SRC) -lm
 
 all: $(BUILD)/bench/core_bench
+
+# Other drivers, tests/bench/NAME_bench.c, link the double host library
+# (severity.sh, sim.sh).
+$(BUILD)/bench/%_bench: $(BUILD)/64/tests/bench/%_bench.o $(LIB64)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)

@@ -55,8 +55,12 @@ static int pinned(const model_t *m, const diag_pulse_t *p)
  * after separation (the whole record without one, or with under three
  * blocks after it), offset / se of the
  * residual's mean there, by batch means (correlated noise, ringing), beyond
- * Student's t at 1% on the blocks' degrees of freedom. ra2 holds the
- * candidate's residual, s its simulation. */
+ * Student's t at 1% on the blocks' degrees of freedom. The record's zero is
+ * the mean of the raw pre-impact samples: its error (raw spread / sqrt of
+ * their count, white before the filter) reads as an offset from impact on
+ * exactly like a zero shift, so it joins the standard error (Welch-
+ * Satterthwaite degrees of freedom). ra2 holds the candidate's residual, s
+ * its simulation. */
 static int offset_significant(const diag_cand_t *c, const double *ra2, size_t n, const diag_pulse_t *p,
                               const diag_sim_t *s, double t_end)
 {
@@ -65,8 +69,13 @@ static int offset_significant(const diag_cand_t *c, const double *ra2, size_t n,
     int nb;
     double se = diag_mean_se(ra2 + i0, n - i0, blk, &nb);
     if (!(nb >= 3) || !(se > 0)) return 0;
+    double v1 = se * se, v2 = 0, dof = nb - 1;
+    if (p->npre >= 20 && p->neff_ratio > 0 && p->sigma_pre_g > 0) {
+        v2 = p->sigma_pre_g * p->sigma_pre_g / (p->neff_ratio * (double)p->npre);
+        dof = (v1 + v2) * (v1 + v2) / (v1 * v1 / (nb - 1) + v2 * v2 / ((double)p->npre - 1));
+    }
     double off = c->model.p[EXT_N_BASE];
-    return fabs(off) / se > diag_t_quantile(nb - 1, DIAG_Z_TEST);
+    return fabs(off) / sqrt(v1 + v2) > diag_t_quantile(dof, DIAG_Z_TEST);
 }
 
 static int cmp_cand(const void *a, const void *b)

@@ -344,33 +344,36 @@ int diag_fit_base(model_t *m, const diag_pulse_t *p)
     m->p[8] = cm;
     m->p[15] = v0 * 3.6;
     m->p[16] = 0;
-    /* equation-error starts over a knot grid; keep the best three */
+    /* equation-error starts over a knot grid, the best one per stiffness-knot
+     * pair polished on the filtered objective. Not just the best few overall:
+     * the equation error weighs the filtered pulse's ringing as force, most
+     * at the onset, and so ranks a stiff first segment that imitates the
+     * onset's first ringing cycle above the right knots (a held-out control
+     * stuck at 0.218 g rms with the first knot at 15% of the crush, while the
+     * same record's base fits to 0.195 g with it at 40%) */
     static const double fx1[] = {0.15, 0.3, 0.42}, fx2[] = {0.55, 0.7, 0.85}, fv1[] = {0.2, 0.4}, fv2[] = {0.6, 0.85};
-    double best[3] = {INFINITY, INFINITY, INFINITY};
-    model_t cand[3];
+    double best[9];
+    model_t cand[9];
     for (int a = 0; a < 3; a++)
-        for (int b = 0; b < 3; b++)
+        for (int b = 0; b < 3; b++) {
+            best[3 * a + b] = INFINITY;
             for (int c = 0; c < 2; c++)
                 for (int d = 0; d < 2; d++) {
                     double xk[4] = {0, fx1[a] * cm, fx2[b] * cm, cm}, vk[4] = {0, fv1[c] * v0, fv2[d] * v0, v0}, kc[8];
                     double e = eq_error(p, xk, vk, kc);
-                    if (!isfinite(e)) continue;
+                    if (!(e < best[3 * a + b])) continue;
                     model_t t = *m;
                     for (int j = 0; j < 4; j++) {
                         t.p[2 + j] = fmax(kc[j], 1e3);
                         t.p[9 + j] = fmax(kc[4 + j], 10);
                     }
                     t.p[6] = xk[1]; t.p[7] = xk[2]; t.p[13] = vk[1]; t.p[14] = vk[2];
-                    for (int s = 0; s < 3; s++)
-                        if (e < best[s]) {
-                            for (int u = 2; u > s; u--) { best[u] = best[u - 1]; cand[u] = cand[u - 1]; }
-                            best[s] = e;
-                            cand[s] = t;
-                            break;
-                        }
+                    best[3 * a + b] = e;
+                    cand[3 * a + b] = t;
                 }
+        }
     double f = INFINITY;
-    for (int s = 0; s < 3; s++) {
+    for (int s = 0; s < 9; s++) {
         if (!isfinite(best[s])) continue;
         double g = lsq(&cand[s], p, 1500);
         if (g < f) { f = g; *m = cand[s]; }

@@ -5,6 +5,10 @@
  *   crashsynth --clean CASE OUT    case CASE without bias, white noise and
  *                                  ringing (quantisation kept): the core's
  *                                  fit against the independent truth
+ *   crashsynth --no-ring CASE OUT  case CASE without the ringing only
+ *   crashsynth --ring-only CASE OUT  case CASE with the ringing but without
+ *                                  bias and white noise (what the ringing
+ *                                  alone does to a fit)
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -38,7 +42,9 @@ int main(int argc, char **argv)
         return 0;
     }
     int clean = argc == 4 && !strcmp(argv[1], "--clean");
-    if (clean) { argv++; argc--; }
+    int no_ring = argc == 4 && !strcmp(argv[1], "--no-ring");
+    int ring_only = argc == 4 && !strcmp(argv[1], "--ring-only");
+    if (clean || no_ring || ring_only) { argv++; argc--; }
     if (argc == 3) {
         char *end;
         long i = strtol(argv[1], &end, 10);
@@ -48,10 +54,12 @@ int main(int argc, char **argv)
         }
         syn_case_make(&c, (int)i);
         if (clean) c.noise.bias_g = c.noise.white_g = c.noise.ring_share = 0;
+        if (no_ring) c.noise.ring_share = 0;
+        if (ring_only) c.noise.bias_g = c.noise.white_g = 0;
         if (syn_case_write(&c, argv[2])) { fprintf(stderr, "crashsynth: cannot write %s\n", argv[2]); return 1; }
         line(&c);
         return 0;
     }
-    fprintf(stderr, "usage: crashsynth --list | [--clean] CASE OUT.csv | --all DIR\n");
+    fprintf(stderr, "usage: crashsynth --list | [--clean|--no-ring|--ring-only] CASE OUT.csv | --all DIR\n");
     return 2;
 }

@@ -193,13 +193,10 @@ typedef struct {
     model_t m;
     const diag_pulse_t *p;
     diag_sim_t s;
-    int idx[OPT_MAX_N], logp[OPT_MAX_N], n;
+    diag_space_t sp;
 } lsq_t;
 
-static void to_model(lsq_t *q, const double *x)
-{
-    for (int j = 0; j < q->n; j++) q->m.p[q->idx[j]] = q->logp[j] ? exp(x[j]) : x[j];
-}
+static void to_model(lsq_t *q, const double *x) { diag_space_apply(&q->sp, x, &q->m); }
 
 static int resid(const double *x, double *r, void *ctx)
 {
@@ -243,6 +240,26 @@ void diag_param_bounds(const model_t *m, const diag_pulse_t *p, int i, double *l
     bounds(m, p, i, lo, hi);
 }
 
+void diag_space(diag_space_t *s, const model_t *m, const diag_pulse_t *p, const unsigned char *fixed)
+{
+    s->n = 0;
+    for (int i = 0; i < m->kind->n_params && s->n < OPT_MAX_N; i++) {
+        if ((m->kind->params[i].flags & MP_INPUT) || (fixed && fixed[i])) continue;
+        int j = s->n++;
+        s->idx[j] = i;
+        s->logp[j] = (m->kind->params[i].flags & MP_LOG) != 0;
+        bounds(m, p, i, &s->lo[j], &s->hi[j]);
+        double v = fmin(fmax(m->p[i], s->lo[j]), s->hi[j]);
+        if (s->logp[j]) { s->lo[j] = log(s->lo[j]); s->hi[j] = log(s->hi[j]); v = log(v); }
+        s->x0[j] = v;
+    }
+}
+
+void diag_space_apply(const diag_space_t *s, const double *x, model_t *m)
+{
+    for (int j = 0; j < s->n; j++) m->p[s->idx[j]] = s->logp[j] ? exp(x[j]) : x[j];
+}
+
 /* LM from m (in place); returns the SSR reached. */
 static double lsq(model_t *m, const diag_pulse_t *p, long budget)
 {
@@ -251,27 +268,17 @@ static double lsq(model_t *m, const diag_pulse_t *p, long budget)
     q.m = *m;
     q.p = p;
     if (diag_sim_alloc(&q.s, p->n)) { diag_sim_free(&q.s); return INFINITY; }
-    double lo[OPT_MAX_N], hi[OPT_MAX_N], x0[OPT_MAX_N];
-    for (int i = 0; i < m->kind->n_params && q.n < OPT_MAX_N; i++) {
-        if (m->kind->params[i].flags & MP_INPUT) continue;
-        int j = q.n++;
-        q.idx[j] = i;
-        q.logp[j] = (m->kind->params[i].flags & MP_LOG) != 0;
-        bounds(m, p, i, &lo[j], &hi[j]);
-        double v = fmin(fmax(m->p[i], lo[j]), hi[j]);
-        if (q.logp[j]) { lo[j] = log(lo[j]); hi[j] = log(hi[j]); v = log(v); }
-        x0[j] = v;
-    }
+    diag_space(&q.sp, m, p, NULL);
     opt_problem_t pr;
     memset(&pr, 0, sizeof pr);
-    pr.n = q.n;
-    pr.lo = lo;
-    pr.hi = hi;
+    pr.n = q.sp.n;
+    pr.lo = q.sp.lo;
+    pr.hi = q.sp.hi;
     pr.f = sumsq_fn;
     pr.resid = resid;
     pr.m = (int)p->n;
     pr.ctx = &q;
-    pr.seeds = x0;
+    pr.seeds = q.sp.x0;
     pr.n_seeds = 1;
     pr.max_evals = budget;
     pr.ftol = 1e-6;

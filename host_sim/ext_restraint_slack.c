@@ -131,13 +131,10 @@ typedef struct {
     const diag_pulse_t *p;
     diag_sim_t sv, so;
     double wv, wo;                      /* channel weights: 1 / residual rms */
-    int idx[OPT_MAX_N], logp[OPT_MAX_N], n;
+    diag_space_t sp;
 } fit2_t;
 
-static void to_model(fit2_t *q, const double *x)
-{
-    for (int j = 0; j < q->n; j++) q->m.p[q->idx[j]] = q->logp[j] ? exp(x[j]) : x[j];
-}
+static void to_model(fit2_t *q, const double *x) { diag_space_apply(&q->sp, x, &q->m); }
 
 /* Both channels of m; 0 or -1. */
 static int sim2(const model_t *m, const diag_pulse_t *p, diag_sim_t *sv, diag_sim_t *so)
@@ -182,30 +179,22 @@ static double fit2(model_t *m, const diag_pulse_t *p, double wv, double wo, int 
     q.p = p;
     q.wv = wv;
     q.wo = wo;
-    double lo[OPT_MAX_N], hi[OPT_MAX_N], x0[OPT_MAX_N], f = INFINITY;
-    for (int i = 0; i < m->kind->n_params && q.n < OPT_MAX_N; i++) {
-        if (m->kind->params[i].flags & MP_INPUT) continue;
-        if (i < EXT_N_BASE && !vehicle_free) continue;
-        if (i == I_SLACK && !slack_free) continue;
-        int j = q.n++;
-        q.idx[j] = i;
-        q.logp[j] = (m->kind->params[i].flags & MP_LOG) != 0;
-        diag_param_bounds(m, p, i, &lo[j], &hi[j]);
-        double v = fmin(fmax(m->p[i], lo[j]), hi[j]);
-        if (q.logp[j]) { lo[j] = log(lo[j]); hi[j] = log(hi[j]); v = log(v); }
-        x0[j] = v;
-    }
+    double f = INFINITY;
+    unsigned char fixed[MODEL_MAX_PARAMS] = {0};
+    for (int i = 0; i < m->kind->n_params; i++)
+        fixed[i] = (i < EXT_N_BASE && !vehicle_free) || (i == I_SLACK && !slack_free);
+    diag_space(&q.sp, m, p, fixed);
     if (diag_sim_alloc(&q.sv, p->n) || diag_sim_alloc(&q.so, p->n)) goto done;
     opt_problem_t pr;
     memset(&pr, 0, sizeof pr);
-    pr.n = q.n;
-    pr.lo = lo;
-    pr.hi = hi;
+    pr.n = q.sp.n;
+    pr.lo = q.sp.lo;
+    pr.hi = q.sp.hi;
     pr.f = sumsq;
     pr.resid = resid;
     pr.m = (int)(2 * p->n);
     pr.ctx = &q;
-    pr.seeds = x0;
+    pr.seeds = q.sp.x0;
     pr.n_seeds = 1;
     pr.max_evals = budget;
     pr.ftol = 1e-6;

@@ -26,6 +26,7 @@
 
 #include <stddef.h>
 #include "diagnose.h"
+#include "opt.h"
 #include "record.h"
 
 #define OCC_DEFAULT_KG 78.0     /* Hybrid III 50th percentile */
@@ -67,5 +68,18 @@ void diag_occ_describe(const struct diag_occ *o, const double *v, char *buf, siz
 
 /* Hook in diagnose_fit.c: the diagnosis's bounds of parameter i for pulse p. */
 void diag_param_bounds(const model_t *m, const diag_pulse_t *p, int i, double *lo, double *hi);
+
+/* The free parameters of m as a bounded search vector for the optimisers:
+ * x[j] = p[idx[j]], or its log for MP_LOG, within diag_param_bounds.
+ * MP_INPUT parameters and those with fixed[i] set (fixed may be NULL) stay. */
+typedef struct {
+    int n, idx[OPT_MAX_N], logp[OPT_MAX_N];
+    double lo[OPT_MAX_N], hi[OPT_MAX_N], x0[OPT_MAX_N];
+} diag_space_t;
+
+void diag_space(diag_space_t *s, const model_t *m, const diag_pulse_t *p, const unsigned char *fixed);
+
+/* Write the search vector x back into m's parameters. */
+void diag_space_apply(const diag_space_t *s, const double *x, model_t *m);
 
 #endif

@@ -36,31 +36,32 @@ static int in_region(const ext_t *e, const diag_sim_t *s, double t, double t_end
 
 /* Does an extension parameter sit on its search bound (diagnose_fit.c's)?
  * A range's edge is no physical value, except where the bound is a physical
- * limit: unloading_ratio 1 is elastic unloading along a straight line. */
+ * limit: unloading_ratio 1 is elastic unloading along a straight line, and
+ * half the car is the lightest passenger compartment (diagnose_fit.c). */
 static int pinned(const model_t *m, const diag_pulse_t *p)
 {
     for (int i = EXT_N_BASE; i < m->kind->n_params; i++) {
         const model_param_t *q = &m->kind->params[i];
-        int lg = (q->flags & MP_LOG) != 0;
+        int lg = (q->flags & MP_LOG) != 0, lo_is_limit = !strcmp(q->name, "compartment_mass_kg");
         if ((q->flags & MP_INPUT) || !strcmp(q->name, "unloading_ratio")) continue;
         double lo, hi, v = m->p[i];
         diag_param_bounds(m, p, i, &lo, &hi);
         if (lg) { lo = log(lo); hi = log(hi); v = log(fmax(v, 1e-300)); }
-        if (hi > lo && (v - lo < DIAG_PIN_TOL * (hi - lo) || hi - v < DIAG_PIN_TOL * (hi - lo))) return 1;
+        if (hi > lo && ((!lo_is_limit && v - lo < DIAG_PIN_TOL * (hi - lo)) || hi - v < DIAG_PIN_TOL * (hi - lo)))
+            return 1;
     }
     return 0;
 }
 
 /* An offset must stand out of the record's own noise where it shows alone:
  * after separation (the whole record without one, or with under three
- * blocks after it), offset / se of the
- * residual's mean there, by batch means (correlated noise, ringing), beyond
- * Student's t at 1% on the blocks' degrees of freedom. The record's zero is
- * the mean of the raw pre-impact samples: its error (raw spread / sqrt of
- * their count, white before the filter) reads as an offset from impact on
- * exactly like a zero shift, so it joins the standard error (Welch-
- * Satterthwaite degrees of freedom). ra2 holds the candidate's residual, s
- * its simulation. */
+ * blocks after it), offset / se of the residual's mean there, by batch
+ * means (correlated noise, ringing), beyond Student's t at 1% two-sided (its
+ * sign is not known beforehand), the 1% shared among the catalogue's tests. The record's zero is the mean of the raw
+ * pre-impact samples: its error (raw spread / sqrt of their count, white
+ * before the filter) reads as an offset from impact on exactly like a zero
+ * shift, so it joins the standard error (Welch-Satterthwaite degrees of
+ * freedom). ra2 holds the candidate's residual, s its simulation. */
 static int offset_significant(const diag_cand_t *c, const double *ra2, size_t n, const diag_pulse_t *p,
                               const diag_sim_t *s, double t_end)
 {
@@ -75,7 +76,30 @@ static int offset_significant(const diag_cand_t *c, const double *ra2, size_t n,
         dof = (v1 + v2) * (v1 + v2) / (v1 * v1 / (nb - 1) + v2 * v2 / ((double)p->npre - 1));
     }
     double off = c->model.p[EXT_N_BASE];
-    return fabs(off) / sqrt(v1 + v2) > diag_t_quantile(dof, DIAG_Z_TEST);
+    return fabs(off) / sqrt(v1 + v2) > diag_t_quantile(dof, DIAG_Z_OFFSET);
+}
+
+/* Friction and a zero shift look alike: after separation the car moves
+ * backward, and friction then reads as a constant of the same sign as a
+ * shift; during contact the crush law absorbs most of either. So a friction
+ * must explain the record better than the shift does, by the naming margin,
+ * and a shift is named over a friction only by that margin too. */
+static void confusable(diag_cand_t *cand, int n)
+{
+    diag_cand_t *fr = NULL, *off = NULL;
+    for (int i = 0; i < n; i++) {
+        if (!strcmp(cand[i].effect, "braking_friction")) fr = &cand[i];
+        if (!strcmp(cand[i].effect, "sensor_offset")) off = &cand[i];
+    }
+    if (!fr || !off) return;
+    if (fr->valid && !(fr->delta_ic < off->delta_ic + DIAG_DELTA_IC)) {
+        fr->valid = 0;
+        fr->why_not = "a zero shift explains it nearly as well";
+    }
+    if (off->valid && !(off->delta_ic < fr->delta_ic + DIAG_DELTA_IC)) {
+        off->valid = 0;
+        off->why_not = "a friction explains it nearly as well";
+    }
 }
 
 static int cmp_cand(const void *a, const void *b)
@@ -206,10 +230,19 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
     double s2 = 0;
     for (size_t i = 0; i < n; i++) s2 += lo[i] * lo[i];
     r->rms_low_g = sqrt(s2 / (double)n);
-    /* white noise measured before impact, carried into the band; ringing
-     * (150-900 Hz) barely reaches it. Without a pre-impact record, the
-     * residual above the band stands in (an overestimate). */
-    r->noise_low_g = (r->sigma_pre_g > 0 ? r->sigma_pre_g : r->sigma_hf_g) * p->low_ratio;
+    /* the noise's level in the band, the larger of two readings: white
+     * noise measured before impact, carried into the band; and the
+     * residual's own level just above the band (to DIAG_MID_HZ, where no
+     * lumped crush model acts), carried down as a flat spectrum. The second
+     * holds the structural ringing's onset, a transient that starts with the
+     * pulse: its spectrum is flat below the mode, so it reaches the band as
+     * much as the band above it */
+    if (diag_midpass(ra, n, (size_t)lround(1 / (p->dt_s * DIAG_SPLIT_HZ)) | 1,
+                     (size_t)lround(1 / (p->dt_s * DIAG_MID_HZ)) | 1, lo)) goto fail;
+    s2 = 0;
+    for (size_t i = 0; i < n; i++) s2 += lo[i] * lo[i];
+    r->rms_mid_g = sqrt(s2 / (double)n);
+    r->noise_low_g = fmax(r->sigma_pre_g * p->low_ratio, r->rms_mid_g * p->low_ratio / p->mid_ratio);
     /* white noise there is chi-square on the band's own independent samples
      * (about 4 in 0.16 s, not 2 * 40 Hz * T): its 99th percentile */
     r->n_eff_low = (double)n * diag_neff_ratio_low(1 / p->dt_s, DIAG_CFC, DIAG_SPLIT_HZ);
@@ -268,6 +301,13 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
             c->valid = 0;
             c->why_not = "the improvement lies outside where its physics acts";
         }
+        else if (p->occ_a_g && e->event && isnan(s.t_event)) {
+            /* with the occupant channel given, the occupant on its belt is
+             * known physics, and an engine on mounts that never strikes is
+             * the same thing to the vehicle: a sprung mass loading the body */
+            c->valid = 0;
+            c->why_not = "a sprung mass that never strikes is the occupant's load";
+        }
         else if (!(c->delta_ic_band < 0)) {
             /* all its evidence lies in the structural ringing band */
             c->valid = 0;
@@ -282,6 +322,7 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
             c->why_not = "the offset is within the noise of the record's mean";
         }
     }
+    confusable(r->cand, r->n_cand);
     /* restraint_slack hook (ext_restraint_slack.h): two channels, its own base */
     if (p->occ_a_g && r->n_cand < DIAG_MAX_CAND && !diag_occ_candidate(p, &r->base, &r->cand[r->n_cand], &r->occ)) {
         diag_occ_rebase(r->occ, r->cand, r->n_cand, n, r->n_eff, ic0);

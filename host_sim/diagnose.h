@@ -23,7 +23,9 @@
  *      can follow. A parameter on its search bound (a range's edge, not a
  *      physical limit) is no identification. An offset must stand out of
  *      the noise: offset / (batch-means se of the residual's mean after
- *      separation) beyond Student's t at 1%;
+ *      separation, with the error of the record's zero) beyond Student's t
+ *      at DIAG_Z_OFFSET. Friction and offset look alike after separation:
+ *      either is named only when it beats the other by |DIAG_DELTA_IC|;
  *   6. name the best valid candidate with delta BIC < DIAG_DELTA_IC; without
  *      one, the finding is `unexplained` when the base residual below
  *      DIAG_SPLIT_HZ exceeds the noise there (the misfit test: chi-square at
@@ -46,10 +48,14 @@
 #define DIAG_SPLIT_HZ 40.0       /* residual above this is noise to a lumped model */
 #define DIAG_RING_HZ 150.0       /* lowest structural ringing (sensor mounts, body panels): a moving
                                     average over its period has its first null there */
+#define DIAG_MID_HZ 100.0        /* top of the band the noise's level below DIAG_SPLIT_HZ is read from:
+                                    the CFC 60's -3 dB */
 #define DIAG_DELTA_IC (-6.0)     /* "strong" evidence on the BIC scale (Kass-Raftery) */
 #define DIAG_NOISE_FACTOR 1.5    /* residual rms within this many sigma = noise */
 #define DIAG_Z_TEST 2.326       /* one-sided 1% normal quantile: the misfit test (chi-square on the
-                                    low band's N_eff) and the offset's t-test (on batch means) */
+                                    low band's N_eff) */
+#define DIAG_Z_OFFSET 3.19      /* the offset's t-test (on batch means): two-sided (either sign) at 1%
+                                    shared among the seven effects of the catalogue, 1%/14 per tail */
 #define DIAG_BLOCK_S 0.01        /* batch-means block: twice the CFC 60 noise's correlation time */
 #define DIAG_PIN_TOL 0.002       /* share of a parameter's range (log range for MP_LOG) that counts as
                                     sitting on its bound */
@@ -77,6 +83,15 @@ int diag_lowpass(const double *x, size_t n, size_t w, double *out);
 /* Rms ratio of white noise through the CFC filter and then diag_lowpass
  * over one period of f_hz, to white noise through the CFC filter alone. */
 double diag_low_ratio_cfc(double fs_hz, int cfc, double f_hz);
+
+/* The band between f_lo and f_hi: a moving average over one period of f_hi
+ * (its first null there) less diag_lowpass over one period of f_lo, with
+ * windows w_lo, w_hi samples. 0 or -1. */
+int diag_midpass(const double *x, size_t n, size_t w_lo, size_t w_hi, double *out);
+
+/* Rms ratio of white noise through the CFC filter and then diag_midpass
+ * between f_lo and f_hi, to white noise through the CFC filter alone. */
+double diag_mid_ratio_cfc(double fs_hz, int cfc, double f_lo, double f_hi);
 
 /* N_eff per sample of white noise through the CFC filter and then
  * diag_lowpass over one period of f_hz: the independent samples of the band
@@ -148,6 +163,7 @@ typedef struct {
     double sigma_pre_g;     /* filtered pre-impact std (0 when too short) */
     double neff_ratio;
     double low_ratio;       /* diag_low_ratio_cfc at DIAG_SPLIT_HZ */
+    double mid_ratio;       /* diag_mid_ratio_cfc from DIAG_SPLIT_HZ to DIAG_MID_HZ */
     pulse_t cal;            /* the same window prepared for fit.h (host_sim/pulse.h) */
     int has_cal;
     /* restraint_slack hook (ext_restraint_slack.h): the occupant channel on
@@ -223,6 +239,7 @@ typedef struct {
     metrics_t before, after;
     double sigma_g, sigma_pre_g, sigma_hf_g, n_eff, rmse_base_g;
     double rms_low_g, noise_low_g;     /* base residual below DIAG_SPLIT_HZ, and the noise's share there */
+    double rms_mid_g;                  /* base residual from DIAG_SPLIT_HZ to DIAG_MID_HZ */
     double n_eff_low, low_factor;      /* independent samples below DIAG_SPLIT_HZ, and the rms ratio
                                           white noise exceeds there with 1% chance */
     int misfit;                        /* rms_low_g > low_factor * noise_low_g */

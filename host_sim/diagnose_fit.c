@@ -90,6 +90,7 @@ int diag_pulse_make(diag_pulse_t *p, const record_t *r, double mass_kg, double v
     char perr[256];
     p->has_cal = pulse_prepare(&p->cal, r, &po, perr, sizeof perr) == 0 && p->cal.n == n;
     p->low_ratio = diag_low_ratio_cfc(fs, DIAG_CFC, DIAG_SPLIT_HZ);
+    p->mid_ratio = diag_mid_ratio_cfc(fs, DIAG_CFC, DIAG_SPLIT_HZ, DIAG_MID_HZ);
     return 0;
 }
 
@@ -229,8 +230,10 @@ static void bounds(const model_t *m, const diag_pulse_t *p, int i, double *lo, d
     if (i == 14) { *lo = 0.50 * v0; *hi = 0.95 * v0; }
     /* the passenger compartment is most of a car (the front structure with
      * the engine is 20-50%): a light "compartment" on a spring is a sensor
-     * mount, not this extension */
-    if (!strcmp(q->name, "compartment_mass_kg")) { *lo = fmax(*lo, 0.3 * m->p[0]); *hi = fmin(*hi, 0.95 * m->p[0]); }
+     * mount, not this extension. A stiff link leaves the compartment's share
+     * poorly determined, and ringing near the link's frequency pulls it
+     * light, so the fit may rest on this physical limit (diagnose.c) */
+    if (!strcmp(q->name, "compartment_mass_kg")) { *lo = fmax(*lo, 0.5 * m->p[0]); *hi = fmin(*hi, 0.95 * m->p[0]); }
     if (!strcmp(q->name, "engine_mass_kg")) *hi = fmin(*hi, 0.3 * m->p[0]);
 }
 

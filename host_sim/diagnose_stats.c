@@ -72,15 +72,28 @@ double diag_rms_above(const double *x, size_t n, double fs_hz, double f_hz)
     return sqrt(s / (double)n);
 }
 
-double diag_low_ratio_cfc(double fs_hz, int cfc, double f_hz)
+int diag_midpass(const double *x, size_t n, size_t w_lo, size_t w_hi, double *out)
 {
-    size_t n = (size_t)(0.4 * fs_hz) | 1;
+    double *t = malloc(n * sizeof *t);
+    if (!t || diag_lowpass(x, n, w_lo, t)) { free(t); return -1; }
+    diag_smooth(x, n, w_hi, out);
+    for (size_t i = 0; i < n; i++) out[i] -= t[i];
+    free(t);
+    return 0;
+}
+
+/* Rms ratio of white noise through the CFC filter and then the band below
+ * f_lo (f_hi = 0) or between f_lo and f_hi, to the CFC filter alone. */
+static double band_ratio(double fs_hz, int cfc, double f_lo, double f_hi)
+{
+    size_t n = (size_t)(0.4 * fs_hz) | 1, w_lo = (size_t)lround(fs_hz / f_lo) | 1;
     double *x = calloc(n, sizeof *x), *y = calloc(n, sizeof *y);
     double r = 1;
     if (x && y) {
         x[n / 2] = 1;
-        if (!j211_filter(x, x, n, fs_hz, cfc, J211_SAE)) {
-            diag_lowpass(x, n, (size_t)lround(fs_hz / f_hz) | 1, y);
+        int bad = j211_filter(x, x, n, fs_hz, cfc, J211_SAE) ||
+                  (f_hi > 0 ? diag_midpass(x, n, w_lo, (size_t)lround(fs_hz / f_hi) | 1, y) : diag_lowpass(x, n, w_lo, y));
+        if (!bad) {
             double a = 0, b = 0;
             for (size_t i = 0; i < n; i++) { a += y[i] * y[i]; b += x[i] * x[i]; }
             r = b > 0 ? sqrt(a / b) : 1;
@@ -91,6 +104,9 @@ double diag_low_ratio_cfc(double fs_hz, int cfc, double f_hz)
     return r;
 }
 
+double diag_low_ratio_cfc(double fs_hz, int cfc, double f_hz) { return band_ratio(fs_hz, cfc, f_hz, 0); }
+
+double diag_mid_ratio_cfc(double fs_hz, int cfc, double f_lo, double f_hi) { return band_ratio(fs_hz, cfc, f_lo, f_hi); }
 
 /* N_eff ratio of white noise through the CFC filter and then `passes`
  * moving averages of one period of f_hz (the impulse response of the chain) */

@@ -18,7 +18,7 @@
 #include "model.h"
 
 #define EXT_N_BASE 17   /* parameters of the pwlpm, first in every extension */
-#define EXT_MAX_START 8
+#define EXT_MAX_START 12
 
 /* The pwlpm's parameter table (host_sim/model_pwlpm.c), repeated here because
  * C cannot concatenate static arrays; test_diagnose checks it stays equal. */

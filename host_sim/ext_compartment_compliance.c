@@ -7,7 +7,9 @@
  * mode (the sensor seeing the pulse through a second-order system), so no
  * record can tell the two apart; a fit pinned at the top is rejected as no
  * identification (diagnose.c). In the proof a 357 Hz link "explained" a
- * held-out control's 331 Hz ringing. */
+ * held-out control's 331 Hz ringing, and with the range opened to 300 Hz
+ * (the compartment at least half the car) 3 of 17 held-out controls were
+ * "explained" so, while 4 links at 186-250 Hz were found. */
 #include <math.h>
 #include <stdio.h>
 #include "ext.h"
@@ -43,10 +45,14 @@ const model_kind_t model_compartment_compliance = {
 
 static int start(int i, double mass_kg, double dmax_m, double *ext)
 {
-    static const double f[] = {20, 35, 55, 75, 100, 135};
+    /* a grid over the compartment's share and the link's frequency: the two
+     * trade against each other (a light compartment on a soft link and a
+     * heavy one on a stiff link delay the sensor alike), so a single share
+     * lets the fit run to the share's bound */
+    static const double share[] = {0.6, 0.85}, f[] = {20, 40, 70, 100, 135};
     (void)dmax_m;
-    if (i < 6) { ext[0] = 0.75 * mass_kg; ext[1] = f[i]; }
-    return 6;
+    if (i < 10) { ext[0] = share[i / 5] * mass_kg; ext[1] = f[i % 5]; }
+    return 10;
 }
 
 const ext_t ext_compartment_compliance = {&model_compartment_compliance, EXT_CONTACT, start, NULL, 0};

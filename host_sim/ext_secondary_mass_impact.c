@@ -5,7 +5,10 @@
  * EXT_ENGINE_K, 20% damping) and pulls the body through the mounts, and once
  * the body has moved EXT_MOUNT_TRAVEL_M into it, pushes the body directly
  * through the firewall (EXT_FIREWALL_K). The body (mass_kg - engine mass)
- * carries the crush law and the sensor. */
+ * carries the crush law and the sensor. The mounts stay above 5 Hz: under
+ * 1 g of braking a mount of frequency f deflects g / (2 pi f)^2, 1 cm at
+ * 5 Hz, a quarter of the travel to the firewall; softer mounts would let the
+ * engine strike the firewall whenever the car brakes hard. */
 #include <math.h>
 #include <stdio.h>
 #include "ext.h"
@@ -16,7 +19,7 @@
 
 static const model_param_t params[] = {EXT_PWLPM_PARAMS, {"gap_m", 0.02, 2, 0},
                                        {"engine_mass_kg", 10, 600, MP_LOG},
-                                       {"mount_frequency_hz", 2, 80, MP_LOG}};
+                                       {"mount_frequency_hz", 5, 80, MP_LOG}};
 extern const model_kind_t model_pwlpm;
 
 static int build(const double *p, model_sys_t *sys, char *err, unsigned long errlen)
@@ -49,10 +52,12 @@ const model_kind_t model_secondary_mass_impact = {
 
 static int start(int i, double mass_kg, double dmax_m, double *ext)
 {
-    /* a grid over where the engine strikes and how heavy it is */
-    static const double g[] = {0.35, 0.55, 0.75, 0.9};
-    if (i < 4) { ext[0] = g[i] * dmax_m; ext[1] = 0.1 * mass_kg; ext[2] = 15; }
-    return 4;
+    /* a grid over where the engine strikes, up to the body's own maximum
+     * crush: on soft mounts the engine runs on after the body has stopped
+     * and strikes during the rebound; the late strikes also from soft mounts */
+    static const double g[] = {0.35, 0.55, 0.75, 0.9, 1.0, 0.75, 1.0}, f[] = {15, 15, 15, 15, 15, 8, 8};
+    if (i < 7) { ext[0] = g[i] * dmax_m; ext[1] = 0.1 * mass_kg; ext[2] = f[i]; }
+    return 7;
 }
 
 /* The engine has reached the barrier. */

@@ -5,6 +5,7 @@
 #include "check.h"
 #include "diagnose.h"
 #include "ext.h"
+#include "j211.h"
 
 extern const model_kind_t model_pwlpm;
 
@@ -59,6 +60,43 @@ int main(void)
     for (int i = 0; i < N; i++) x[i] = 3 + 0.5 * sin(2 * M_PI * 500 * i / 10000.0);
     CHECK_REL(diag_rms_above(x, N, 10000, 40), 0.5 / sqrt(2.0), 0.03, "rms above 40 Hz of a 500 Hz sine");
     CHECK_NEAR(diag_std(box, 5), 0, 1e-15, "std of a constant");
+
+    /* the band 40-100 Hz at 10 kHz: a moving average over 101 samples less
+     * three over 251. A w-point average passes a sine of f with the
+     * Dirichlet kernel D = sin(pi f w / fs) / (w sin(pi f / fs)), so 70 Hz
+     * passes with D(101) - D(251)^3 = 0.360; a constant is gone */
+    {
+        static double s70[N], band[N];
+        for (int i = 0; i < N; i++) s70[i] = 2 + sin(2 * M_PI * 70 * i / 10000.0);
+        CHECK(diag_midpass(s70, N, 251, 101, band) == 0, "midpass runs");
+        double ph = M_PI * 70 / 10000, amp = 0;
+        double g = sin(ph * 101) / (101 * sin(ph)) - pow(sin(ph * 251) / (251 * sin(ph)), 3);
+        for (int i = 1000; i < 3000; i++) amp = fmax(amp, fabs(band[i]));
+        CHECK_REL(amp, g, 0.002, "70 Hz sine through the 40-100 Hz band");
+    }
+    /* the noise reading below 40 Hz from the band above rests on white noise
+     * carrying the two bands' ratio: Monte Carlo through the same chain (a
+     * second algorithm: sample statistics, not the impulse response) */
+    {
+        enum { NM = 40000 };
+        static double wn[NM], lo[NM], mid[NM];
+        unsigned long long st = 12345;
+        for (int i = 0; i < NM; i++) { /* sum of 12 uniforms - 6: unit variance */
+            double s = -6;
+            for (int k = 0; k < 12; k++) {
+                st = st * 6364136223846793005ull + 1442695040888963407ull;
+                s += (double)(st >> 11) / 9007199254740992.0;
+            }
+            wn[i] = s;
+        }
+        CHECK(j211_filter(wn, wn, NM, 10000, 60, J211_SAE) == 0, "CFC 60 on white noise");
+        double ref = 0, sl = 0, sm = 0;
+        diag_lowpass(wn, NM, 251, lo);
+        diag_midpass(wn, NM, 251, 101, mid);
+        for (int i = 2000; i < NM - 2000; i++) { ref += wn[i] * wn[i]; sl += lo[i] * lo[i]; sm += mid[i] * mid[i]; }
+        CHECK_REL(sqrt(sl / ref), diag_low_ratio_cfc(10000, 60, 40), 0.15, "white noise below 40 Hz, share");
+        CHECK_REL(sqrt(sm / ref), diag_mid_ratio_cfc(10000, 60, 40, 100), 0.05, "white noise 40-100 Hz, share");
+    }
 
     /* phases: t_mc = 70 ms (+-10.5 ms "around"), separation at 120 ms */
     CHECK(diag_phase_at(0.030, 0.07, 0.12) == PH_LOADING, "30 ms is loading");

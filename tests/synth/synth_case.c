@@ -5,8 +5,9 @@
  * are two "edge" (1-4% of the peak), three "moderate" (4-10%) and three
  * "clear" (10-19%) cases; braking friction is set by mu (0.15-0.9). The
  * compartment link's frequency is set by the strength (25-250 Hz; the
- * catalogue searches up to 120 Hz, so the stiffest links are beyond it by
- * design); the front structure is 20-40% of the mass. The
+ * catalogue searches up to 150 Hz, where the sensor-mount ringing begins, so
+ * the stiffest links are beyond it by design); the front structure is 20-40%
+ * of the mass. The
  * strength is max|a_effect - a_base| / max|a_base| with both pulses smoothed
  * to the CFC 60 bandwidth (4.4 ms moving average): an unfiltered measure
  * would count the first-millisecond transients no filtered trace shows.

@@ -101,6 +101,7 @@ static void print_json(const diag_result_t *r)
     printf(", \"residual_low_band_g\": "); json_num(r->rms_low_g);
     printf(", \"noise_low_band_g\": "); json_num(r->noise_low_g);
     printf(", \"residual_mid_band_g\": "); json_num(r->rms_mid_g);
+    printf(", \"noise_low_band_after_g\": "); json_num(r->noise_low_after_g);
     printf(", \"n_eff_low_band\": "); json_num(r->n_eff_low);
     printf(", \"low_band_factor\": "); json_num(r->low_factor);
     printf("},\n  \"occupant_channel\": %s", r->occ ? "true" : "false");

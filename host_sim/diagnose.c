@@ -102,6 +102,29 @@ static void confusable(diag_cand_t *cand, int n)
     }
 }
 
+/* The band below DIAG_SPLIT_HZ of residual x: its rms, the rms from there
+ * to DIAG_MID_HZ, and the noise's level in the band, the larger of two
+ * readings: white noise measured before impact, carried into the band; and
+ * the residual's own level just above the band (where no lumped crush model
+ * acts) carried down as a flat spectrum. The second holds the structural
+ * ringing's onset, a transient that starts with the pulse: its spectrum is
+ * flat below the mode, so it reaches the band as much as the band above
+ * it. lo is scratch of n. 0 or -1. */
+static int low_band(const double *x, size_t n, const diag_pulse_t *p, double *lo, double *rms_low, double *rms_mid,
+                    double *noise)
+{
+    size_t w_lo = (size_t)lround(1 / (p->dt_s * DIAG_SPLIT_HZ)) | 1, w_mid = (size_t)lround(1 / (p->dt_s * DIAG_MID_HZ)) | 1;
+    double a = 0, b = 0;
+    if (diag_lowpass(x, n, w_lo, lo)) return -1;
+    for (size_t i = 0; i < n; i++) a += lo[i] * lo[i];
+    if (diag_midpass(x, n, w_lo, w_mid, lo)) return -1;
+    for (size_t i = 0; i < n; i++) b += lo[i] * lo[i];
+    *rms_low = sqrt(a / (double)n);
+    *rms_mid = sqrt(b / (double)n);
+    *noise = fmax(p->sigma_pre_g * p->low_ratio, *rms_mid * p->low_ratio / p->mid_ratio);
+    return 0;
+}
+
 static int cmp_cand(const void *a, const void *b)
 {
     const diag_cand_t *x = a, *y = b;
@@ -156,10 +179,19 @@ static void sentence(diag_result_t *r, const diag_pulse_t *p)
                          "(delta BIC %.1f on N_eff %.0f)",
                          where, what, r->rebound_before_kmh, r->rebound_after_kmh, r->before.rmse_accel_g,
                          r->after.rmse_accel_g, c->delta_ic, r->n_eff);
+        /* a valid rival within the naming margin: the record does not tell
+         * the two apart, and the engineer must hear it */
+        for (int i = r->best + 1; i < r->n_cand && n > 0 && (size_t)n < sizeof r->explanation; i++)
+            if (r->cand[i].valid && r->cand[i].delta_ic < c->delta_ic - DIAG_DELTA_IC) {
+                n += snprintf(r->explanation + n, sizeof r->explanation - (size_t)n,
+                              "; %s fits nearly as well (delta BIC %.1f), so the record does not tell the two "
+                              "apart", r->cand[i].effect, r->cand[i].delta_ic);
+                break;
+            }
         if (!r->complete && n > 0 && (size_t)n < sizeof r->explanation)
             snprintf(r->explanation + n, sizeof r->explanation - (size_t)n,
                      "; below %.0f Hz it explains %.0f%% of the residual's excess over the noise (%.3f g "
-                     "there): incomplete", DIAG_SPLIT_HZ, 100 * r->excess_explained, r->noise_low_g);
+                     "there): incomplete", DIAG_SPLIT_HZ, 100 * r->excess_explained, r->noise_low_after_g);
     } else if (!strcmp(r->finding, "none")) {
         snprintf(r->explanation, sizeof r->explanation,
                  "the base model explains the record to within its noise: residual below %.0f Hz %.3f g rms "
@@ -226,23 +258,7 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
     r->sigma_hf_g = diag_rms_above(ra, n, 1 / p->dt_s, DIAG_SPLIT_HZ);
     r->sigma_g = fmax(r->sigma_pre_g, r->sigma_hf_g);
     /* misfit test in the band where lumped-model physics lives */
-    if (diag_lowpass(ra, n, (size_t)lround(1 / (p->dt_s * DIAG_SPLIT_HZ)) | 1, lo)) goto fail;
-    double s2 = 0;
-    for (size_t i = 0; i < n; i++) s2 += lo[i] * lo[i];
-    r->rms_low_g = sqrt(s2 / (double)n);
-    /* the noise's level in the band, the larger of two readings: white
-     * noise measured before impact, carried into the band; and the
-     * residual's own level just above the band (to DIAG_MID_HZ, where no
-     * lumped crush model acts), carried down as a flat spectrum. The second
-     * holds the structural ringing's onset, a transient that starts with the
-     * pulse: its spectrum is flat below the mode, so it reaches the band as
-     * much as the band above it */
-    if (diag_midpass(ra, n, (size_t)lround(1 / (p->dt_s * DIAG_SPLIT_HZ)) | 1,
-                     (size_t)lround(1 / (p->dt_s * DIAG_MID_HZ)) | 1, lo)) goto fail;
-    s2 = 0;
-    for (size_t i = 0; i < n; i++) s2 += lo[i] * lo[i];
-    r->rms_mid_g = sqrt(s2 / (double)n);
-    r->noise_low_g = fmax(r->sigma_pre_g * p->low_ratio, r->rms_mid_g * p->low_ratio / p->mid_ratio);
+    if (low_band(ra, n, p, lo, &r->rms_low_g, &r->rms_mid_g, &r->noise_low_g)) goto fail;
     /* white noise there is chi-square on the band's own independent samples
      * (about 4 in 0.16 s, not 2 * 40 Hz * T): its 99th percentile */
     r->n_eff_low = (double)n * diag_neff_ratio_low(1 / p->dt_s, DIAG_CFC, DIAG_SPLIT_HZ);
@@ -341,18 +357,20 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
         diag_simulate(&r->augmented, p, &r->sim_aug);
         /* complete: what is left is noise in the whole band and below
          * DIAG_SPLIT_HZ; the share explained is counted in that band, where
-         * ringing does not swamp the excess */
-        double *ra3 = ra2, s3 = 0;
-        for (size_t j = 0; j < n; j++) ra3[j] = r->sim_aug.a_g[j] - p->a_g[j];
-        if (diag_lowpass(ra3, n, (size_t)lround(1 / (p->dt_s * DIAG_SPLIT_HZ)) | 1, lo)) goto fail;
-        for (size_t j = 0; j < n; j++) s3 += lo[j] * lo[j];
-        double low_aug = sqrt(s3 / (double)n), nl2 = r->noise_low_g * r->noise_low_g;
-        double excess = r->rms_low_g * r->rms_low_g - nl2;
+         * ringing does not swamp the excess. The noise there is read again
+         * from the augmented residual: the physics found is out of its
+         * 40-100 Hz band then (a 60 Hz link is in the base residual's) */
+        double low_aug, mid_aug, nl;
+        for (size_t j = 0; j < n; j++) ra2[j] = r->sim_aug.a_g[j] - p->a_g[j];
+        if (low_band(ra2, n, p, lo, &low_aug, &mid_aug, &nl)) goto fail;
+        double excess = r->rms_low_g * r->rms_low_g - nl * nl;
+        r->noise_low_after_g = nl;
         r->excess_explained = excess > 0 ? fmax(0, fmin(1, (r->rms_low_g * r->rms_low_g - low_aug * low_aug) / excess)) : 1;
-        r->complete = c->rmse_g <= DIAG_NOISE_FACTOR * r->sigma_g && low_aug <= r->low_factor * r->noise_low_g;
+        r->complete = c->rmse_g <= DIAG_NOISE_FACTOR * r->sigma_g && low_aug <= r->low_factor * nl;
     } else {
         r->augmented = r->base;
         diag_simulate(&r->augmented, p, &r->sim_aug);
+        r->noise_low_after_g = r->noise_low_g;
         r->complete = !r->misfit;
         r->finding = r->complete ? "none" : "unexplained";
     }

@@ -240,6 +240,7 @@ typedef struct {
     double sigma_g, sigma_pre_g, sigma_hf_g, n_eff, rmse_base_g;
     double rms_low_g, noise_low_g;     /* base residual below DIAG_SPLIT_HZ, and the noise's share there */
     double rms_mid_g;                  /* base residual from DIAG_SPLIT_HZ to DIAG_MID_HZ */
+    double noise_low_after_g;          /* the noise below DIAG_SPLIT_HZ read from the augmented residual */
     double n_eff_low, low_factor;      /* independent samples below DIAG_SPLIT_HZ, and the rms ratio
                                           white noise exceeds there with 1% chance */
     int misfit;                        /* rms_low_g > low_factor * noise_low_g */

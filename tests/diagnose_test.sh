@@ -48,6 +48,17 @@ for c in 3 17; do
     fi
 done
 
+# controls whose noise once alarmed: control 3's pulse-driven ringing left a
+# low-band misfit 5 times the white noise there (`unexplained` before the
+# noise was also read from the 40-100 Hz band), control 1's zero error was
+# taken for braking friction; the truth has no effect, so both are `none`
+for c in 1 3; do
+    build/crashsynth $c "$tmp/ctl$c.csv" >/dev/null
+    m=$(grep '^mass_kg' "$tmp/ctl$c.csv.truth" | cut -d' ' -f3); v=$(grep '^v0_kmh' "$tmp/ctl$c.csv.truth" | cut -d' ' -f3)
+    $bin diagnose "$tmp/ctl$c.csv" --mass "$m" --v0 "$v" --json > "$tmp/jk" 2>/dev/null
+    grep -q '"finding": "none"' "$tmp/jk" && pass || flunk "control $c: $(grep '"finding"' "$tmp/jk")"
+done
+
 # the proof's scorer on a subset: runs, prints every section
 build/prove $bin "$tmp" 0 21 31 39 56 >"$tmp/p" 2>&1
 for s in "confusion matrix" "correct attribution" "false alarms on controls" "mismatch windows on target" \

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "era.h"
+#include "givens.h"
 #include "polyroots.h"
 
 int era_svd(const double *A, int m, int n, double *U, double *s, double *V)
@@ -36,16 +37,8 @@ int era_svd(const double *A, int m, int n, double *U, double *s, double *V)
                 double z = (b - a) / (2 * g);
                 double t = (z >= 0 ? 1 : -1) / (fabs(z) + sqrt(1 + z * z));
                 double c = 1 / sqrt(1 + t * t), sn = c * t;
-                for (int i = 0; i < m; i++) {
-                    double wp = W[i * n + p], wq = W[i * n + q];
-                    W[i * n + p] = c * wp - sn * wq;
-                    W[i * n + q] = sn * wp + c * wq;
-                }
-                for (int i = 0; i < n; i++) {
-                    double vp = Vt[i * n + p], vq = Vt[i * n + q];
-                    Vt[i * n + p] = c * vp - sn * vq;
-                    Vt[i * n + q] = sn * vp + c * vq;
-                }
+                givens_cols(W, m, n, p, q, c, sn);
+                givens_cols(Vt, n, n, p, q, c, sn);
             }
         if (off <= 1e-15) break;
     }

@@ -1,7 +1,7 @@
 /* ext.h - the diagnosis catalogue: physics extensions of the base pwlpm.
  *
  * Each extension is a model kind (host_sim/ext_NAME.c) whose parameters are
- * the pwlpm's (the same names, bounds and order: EXT_PWLPM_PARAMS) followed by
+ * the pwlpm's (the same names, bounds and order: MODEL_PWLPM_PARAMS) followed by
  * its own; its builder calls the pwlpm builder and adds masses and elements
  * for the firmware integrator. Model files name the kind (model =
  * unloading_hysteresis, ...) and carry the extension keys, so `crashsim
@@ -19,16 +19,6 @@
 
 #define EXT_N_BASE 17   /* parameters of the pwlpm, first in every extension */
 #define EXT_MAX_START 12
-
-/* The pwlpm's parameter table (host_sim/model_pwlpm.c), repeated here because
- * C cannot concatenate static arrays; test_diagnose checks it stays equal. */
-#define EXT_PWLPM_PARAMS \
-    {"mass_kg", 1, 1e5, MP_INPUT}, {"v0_kmh", 0.1, 300, MP_INPUT}, \
-    {"k1", 10, 1e8, MP_LOG}, {"k2", 10, 1e8, MP_LOG}, {"k3", 10, 1e8, MP_LOG}, {"k4", 10, 1e8, MP_LOG}, \
-    {"x1_m", 0.001, 3, 0}, {"x2_m", 0.001, 3, 0}, {"cm_m", 0.01, 3, MP_INPUT}, \
-    {"c1", 1, 1e6, MP_LOG}, {"c2", 1, 1e6, MP_LOG}, {"c3", 1, 1e6, MP_LOG}, {"c4", 1, 1e6, MP_LOG}, \
-    {"v1_ms", 0.01, 100, 0}, {"v2_ms", 0.01, 100, 0}, {"vcal_kmh", 0.1, 300, MP_INPUT}, \
-    {"extrapolate", -1, 1, MP_INPUT | MP_OPTIONAL}
 
 /* Where an extension's physics acts, on the augmented model's time line. */
 enum {

@@ -7,7 +7,7 @@
 #include "ext.h"
 
 #define ZETA 0.1
-static const model_param_t params[] = {EXT_PWLPM_PARAMS, {"barrier_mass_kg", 50, 5000, MP_LOG},
+static const model_param_t params[] = {MODEL_PWLPM_PARAMS, {"barrier_mass_kg", 50, 5000, MP_LOG},
                                        {"barrier_frequency_hz", 5, 80, MP_LOG}};
 extern const model_kind_t model_pwlpm;
 

@@ -4,7 +4,7 @@
 #include <string.h>
 #include "ext.h"
 
-static const model_param_t params[] = {EXT_PWLPM_PARAMS, {"mu", 0, 1.5, 0}};
+static const model_param_t params[] = {MODEL_PWLPM_PARAMS, {"mu", 0, 1.5, 0}};
 extern const model_kind_t model_pwlpm;
 
 static int build(const double *p, model_sys_t *sys, char *err, unsigned long errlen)

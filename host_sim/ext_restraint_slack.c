@@ -14,7 +14,7 @@
 #define I_ZETA (EXT_N_BASE + 2)
 #define I_SLACK (EXT_N_BASE + 3)
 
-static const model_param_t params[] = {EXT_PWLPM_PARAMS, {"occupant_kg", 1, 1e3, MP_INPUT},
+static const model_param_t params[] = {MODEL_PWLPM_PARAMS, {"occupant_kg", 1, 1e3, MP_INPUT},
                                        {"restraint_frequency_hz", 2, 60, MP_LOG},
                                        {"restraint_zeta", 0.01, 1.5, 0}, {"slack_m", 0, 0.3, 0}};
 extern const model_kind_t model_pwlpm;

@@ -17,7 +17,7 @@
 #define EXT_FIREWALL_K 3e6      /* N/m, engine against the firewall */
 #define EXT_MOUNT_TRAVEL_M 0.04 /* m, mount travel before the firewall */
 
-static const model_param_t params[] = {EXT_PWLPM_PARAMS, {"gap_m", 0.02, 2, 0},
+static const model_param_t params[] = {MODEL_PWLPM_PARAMS, {"gap_m", 0.02, 2, 0},
                                        {"engine_mass_kg", 10, 600, MP_LOG},
                                        {"mount_frequency_hz", 5, 80, MP_LOG}};
 extern const model_kind_t model_pwlpm;

@@ -3,7 +3,7 @@
  * acceleration, which integrates into a velocity drift. */
 #include "ext.h"
 
-static const model_param_t params[] = {EXT_PWLPM_PARAMS, {"offset_g", -20, 20, 0}};
+static const model_param_t params[] = {MODEL_PWLPM_PARAMS, {"offset_g", -20, 20, 0}};
 extern const model_kind_t model_pwlpm;
 
 static int build(const double *p, model_sys_t *sys, char *err, unsigned long errlen)

@@ -172,6 +172,26 @@ static int extrap_of(const model_t *m, const int *ix)
     return model_extrapolate_flag(m->p[ix[EXTRAP]], v0i >= 0 ? m->p[v0i] : vcal, vcal) > 0;
 }
 
+/* Seeds from nr equation-error rows (deflection u, rate w, force f): the
+ * best knot blocks over the grid, each written into a copy of m's
+ * parameters. Too few rows (< 16) give none. */
+static int rows_to_seeds(const model_t *m, const int *ix, const double *u, const double *w, const double *f, int nr,
+                         double cm, double vcal, double *seeds, int max_seeds)
+{
+    const model_kind_t *k = m->kind;
+    if (nr < 16) return 0;
+    block_t *b = malloc(sizeof(block_t) * (size_t)max_seeds);
+    if (!b) return 0;
+    int ns = block_seeds(u, w, f, nr, cm, vcal, extrap_of(m, ix), grid, NG, b, max_seeds);
+    for (int s = 0; s < ns; s++) {
+        double *q = seeds + (size_t)s * k->n_params;
+        memcpy(q, m->p, sizeof(double) * (size_t)k->n_params);
+        put_block(k, q, ix, &b[s]);
+    }
+    free(b);
+    return ns;
+}
+
 int fit_seed_pwl(const model_t *m, const pulse_t *p, double *seeds, int max_seeds)
 {
     const model_kind_t *k = m->kind;
@@ -191,17 +211,7 @@ int fit_seed_pwl(const model_t *m, const pulse_t *p, double *seeds, int max_seed
             f[nr] = -mass * p->a_ms2[i];
             nr++;
         }
-    int ns = 0;
-    if (nr >= 16) {
-        block_t *b = malloc(sizeof(block_t) * (size_t)max_seeds);
-        ns = block_seeds(xs, vs, f, nr, cm, vcal, extrap_of(m, ix), grid, NG, b, max_seeds);
-        for (int s = 0; s < ns; s++) {
-            double *q = seeds + (size_t)s * k->n_params;
-            memcpy(q, m->p, sizeof(double) * (size_t)k->n_params);
-            put_block(k, q, ix, &b[s]);
-        }
-        free(b);
-    }
+    int ns = rows_to_seeds(m, ix, xs, vs, f, nr, cm, vcal, seeds, max_seeds);
     free(xs);
     return ns;
 }
@@ -305,17 +315,7 @@ int fit_seed_vtv(const model_t *m, const pulse_t *bul, const pulse_t *tgt, doubl
         f[nr] = 0.5 * (-mb * bul->a_ms2[i] + mt * sign * tgt->a_ms2[i]);
         nr++;
     }
-    int ns = 0;
-    if (nr >= 16) {
-        block_t *b = malloc(sizeof(block_t) * (size_t)max_seeds);
-        ns = block_seeds(u, w, f, nr, cm, vcal, extrap_of(m, ix), grid, NG, b, max_seeds);
-        for (int s2 = 0; s2 < ns; s2++) {
-            double *q = seeds + (size_t)s2 * k->n_params;
-            memcpy(q, m->p, sizeof(double) * (size_t)k->n_params);
-            put_block(k, q, ix, &b[s2]);
-        }
-        free(b);
-    }
+    int ns = rows_to_seeds(m, ix, u, w, f, nr, cm, vcal, seeds, max_seeds);
     free(u);
     return ns;
 }

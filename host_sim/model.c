@@ -132,3 +132,10 @@ int model_extrapolate_flag(double extrapolate, double v0_kmh, double vcal_kmh)
     if (extrapolate == 1) return LPM_EXTRAPOLATE;
     return -1;
 }
+
+int model_extrapolate_checked(double extrapolate, double v0_kmh, double vcal_kmh, char *err, unsigned long errlen)
+{
+    int ex = model_extrapolate_flag(extrapolate, v0_kmh, vcal_kmh);
+    if (ex < 0) snprintf(err, errlen, "extrapolate: must be -1 (auto), 0 (F.5) or 1 (F.6)");
+    return ex;
+}

@@ -91,9 +91,23 @@ int model_need_positive(const double *p, const model_param_t *params, int n, cha
 /* A Kelvin element (constant k and c) from mass a into b. */
 void model_kelvin_elem(lpm_elem_t *e, int a, int b, double k, double c, unsigned flags);
 
+/* The pwlpm's parameter table as an initializer list: model_pwlpm.c's own,
+ * and the head of every diagnosis extension's (ext.h), which C cannot build
+ * by concatenating static arrays. */
+#define MODEL_PWLPM_PARAMS \
+    {"mass_kg", 1, 1e5, MP_INPUT}, {"v0_kmh", 0.1, 300, MP_INPUT}, \
+    {"k1", 10, 1e8, MP_LOG}, {"k2", 10, 1e8, MP_LOG}, {"k3", 10, 1e8, MP_LOG}, {"k4", 10, 1e8, MP_LOG}, \
+    {"x1_m", 0.001, 3, 0}, {"x2_m", 0.001, 3, 0}, {"cm_m", 0.01, 3, MP_INPUT}, \
+    {"c1", 1, 1e6, MP_LOG}, {"c2", 1, 1e6, MP_LOG}, {"c3", 1, 1e6, MP_LOG}, {"c4", 1, 1e6, MP_LOG}, \
+    {"v1_ms", 0.01, 100, 0}, {"v2_ms", 0.01, 100, 0}, {"vcal_kmh", 0.1, 300, MP_INPUT}, \
+    {"extrapolate", -1, 1, MP_INPUT | MP_OPTIONAL}
+
 /* The F.5 / F.6 choice of an `extrapolate` parameter (-1 auto, 0 F.5 hold,
  * 1 F.6 extrapolate and clamp): auto extrapolates when v0 differs from the
  * calibration speed. Returns LPM_EXTRAPOLATE or 0; -1 for a bad value. */
 int model_extrapolate_flag(double extrapolate, double v0_kmh, double vcal_kmh);
+
+/* The same for a model builder: -1 with the error message for a bad value. */
+int model_extrapolate_checked(double extrapolate, double v0_kmh, double vcal_kmh, char *err, unsigned long errlen);
 
 #endif

@@ -9,7 +9,6 @@
  * are piecewise (F.5 / E.25-E.26); the structure's top rate knot is the
  * calibration speed vcal_kmh, the restraint's rvmax_ms (relative speed).
  * Masses: 0 vehicle (the sensor), 1 occupant. */
-#include <stdio.h>
 #include "model.h"
 
 #define KMH (1.0 / 3.6)
@@ -38,12 +37,9 @@ static const model_param_t params[] = {
 static int build(const double *p, model_sys_t *sys, char *err, unsigned long errlen)
 {
     lpm_elem_t *str = &sys->lpm.elem[0], *rest = &sys->lpm.elem[1];
-    int ex = model_extrapolate_flag(p[32], p[2], p[16]);
     if (model_need_positive(p, params, 3, err, errlen)) return -1;
-    if (ex < 0) {
-        snprintf(err, errlen, "extrapolate: must be -1 (auto), 0 (F.5) or 1 (F.6)");
-        return -1;
-    }
+    int ex = model_extrapolate_checked(p[32], p[2], p[16], err, errlen);
+    if (ex < 0) return -1;
     sys->lpm.n_mass = 2;
     sys->lpm.n_elem = 2;
     sys->lpm.mass_kg[0] = (cs_real)p[0];

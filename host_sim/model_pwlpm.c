@@ -5,40 +5,18 @@
  * pull, then flies free. `extrapolate` picks F.5 (hold the end values: the
  * calibration range) or F.6 (continue the end segments, clamped at zero:
  * prediction); -1 (the default) = F.6 exactly when v0 != vcal. */
-#include <stdio.h>
 #include "model.h"
 
 #define KMH (1.0 / 3.6)
 
-static const model_param_t params[] = {
-    {"mass_kg", 1, 1e5, MP_INPUT},
-    {"v0_kmh", 0.1, 300, MP_INPUT},
-    {"k1", 10, 1e8, MP_LOG},
-    {"k2", 10, 1e8, MP_LOG},
-    {"k3", 10, 1e8, MP_LOG},
-    {"k4", 10, 1e8, MP_LOG},
-    {"x1_m", 0.001, 3, 0},
-    {"x2_m", 0.001, 3, 0},
-    {"cm_m", 0.01, 3, MP_INPUT},
-    {"c1", 1, 1e6, MP_LOG},
-    {"c2", 1, 1e6, MP_LOG},
-    {"c3", 1, 1e6, MP_LOG},
-    {"c4", 1, 1e6, MP_LOG},
-    {"v1_ms", 0.01, 100, 0},
-    {"v2_ms", 0.01, 100, 0},
-    {"vcal_kmh", 0.1, 300, MP_INPUT},
-    {"extrapolate", -1, 1, MP_INPUT | MP_OPTIONAL},
-};
+static const model_param_t params[] = {MODEL_PWLPM_PARAMS};
 
 static int build(const double *p, model_sys_t *sys, char *err, unsigned long errlen)
 {
     lpm_elem_t *e = &sys->lpm.elem[0];
-    int ex = model_extrapolate_flag(p[16], p[1], p[15]);
     if (model_need_positive(p, params, 2, err, errlen)) return -1;
-    if (ex < 0) {
-        snprintf(err, errlen, "extrapolate: must be -1 (auto), 0 (F.5) or 1 (F.6)");
-        return -1;
-    }
+    int ex = model_extrapolate_checked(p[16], p[1], p[15], err, errlen);
+    if (ex < 0) return -1;
     sys->lpm.n_mass = 1;
     sys->lpm.n_elem = 1;
     sys->lpm.mass_kg[0] = (cs_real)p[0];

@@ -40,16 +40,13 @@ static int build(const double *p, model_sys_t *sys, char *err, unsigned long err
 {
     lpm_elem_t *e = &sys->lpm.elem[0];
     double closing = p[2] - p[3];
-    int ex = model_extrapolate_flag(p[18], closing, p[17]);
     if (model_need_positive(p, params, 3, err, errlen)) return -1;
     if (!(closing > 0)) {
         snprintf(err, errlen, "target_kmh: the vehicles do not approach (need target_kmh < v0_kmh)");
         return -1;
     }
-    if (ex < 0) {
-        snprintf(err, errlen, "extrapolate: must be -1 (auto), 0 (F.5) or 1 (F.6)");
-        return -1;
-    }
+    int ex = model_extrapolate_checked(p[18], closing, p[17], err, errlen);
+    if (ex < 0) return -1;
     sys->lpm.n_mass = 2;
     sys->lpm.n_elem = 1;
     sys->lpm.mass_kg[0] = (cs_real)p[0];

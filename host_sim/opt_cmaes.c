@@ -15,6 +15,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "givens.h"
 #include "opt.h"
 
 enum { CMA_DEFAULT_EVALS = 20000 };
@@ -40,21 +41,9 @@ static void jacobi_eigen(const double *C, int n, double *B, double *d)
                 double theta = (A[q * n + q] - A[pi * n + pi]) / (2 * apq);
                 double t = (theta >= 0 ? 1 : -1) / (fabs(theta) + sqrt(theta * theta + 1));
                 double c = 1 / sqrt(t * t + 1), s = t * c;
-                for (int k = 0; k < n; k++) {
-                    double akp = A[k * n + pi], akq = A[k * n + q];
-                    A[k * n + pi] = c * akp - s * akq;
-                    A[k * n + q] = s * akp + c * akq;
-                }
-                for (int k = 0; k < n; k++) {
-                    double apk = A[pi * n + k], aqk = A[q * n + k];
-                    A[pi * n + k] = c * apk - s * aqk;
-                    A[q * n + k] = s * apk + c * aqk;
-                }
-                for (int k = 0; k < n; k++) {
-                    double bkp = B[k * n + pi], bkq = B[k * n + q];
-                    B[k * n + pi] = c * bkp - s * bkq;
-                    B[k * n + q] = s * bkp + c * bkq;
-                }
+                givens_cols(A, n, n, pi, q, c, s);
+                givens_rows(A, n, pi, q, c, s);
+                givens_cols(B, n, n, pi, q, c, s);
             }
     }
     for (int i = 0; i < n; i++) d[i] = A[i * n + i] > 1e-300 ? A[i * n + i] : 1e-300;

@@ -258,6 +258,20 @@ void diag_space(diag_space_t *s, const model_t *m, const diag_pulse_t *p, const 
     }
 }
 
+void diag_space_problem(opt_problem_t *pr, const diag_space_t *s, int m, void *ctx, long budget)
+{
+    memset(pr, 0, sizeof *pr);
+    pr->n = s->n;
+    pr->lo = s->lo;
+    pr->hi = s->hi;
+    pr->m = m;
+    pr->ctx = ctx;
+    pr->seeds = s->x0;
+    pr->n_seeds = 1;
+    pr->max_evals = budget;
+    pr->ftol = 1e-6;
+}
+
 void diag_space_apply(const diag_space_t *s, const double *x, model_t *m)
 {
     for (int j = 0; j < s->n; j++) m->p[s->idx[j]] = s->logp[j] ? exp(x[j]) : x[j];
@@ -273,18 +287,9 @@ static double lsq(model_t *m, const diag_pulse_t *p, long budget)
     if (diag_sim_alloc(&q.s, p->n)) { diag_sim_free(&q.s); return INFINITY; }
     diag_space(&q.sp, m, p, NULL);
     opt_problem_t pr;
-    memset(&pr, 0, sizeof pr);
-    pr.n = q.sp.n;
-    pr.lo = q.sp.lo;
-    pr.hi = q.sp.hi;
+    diag_space_problem(&pr, &q.sp, (int)p->n, &q, budget);
     pr.f = sumsq_fn;
     pr.resid = resid;
-    pr.m = (int)p->n;
-    pr.ctx = &q;
-    pr.seeds = q.sp.x0;
-    pr.n_seeds = 1;
-    pr.max_evals = budget;
-    pr.ftol = 1e-6;
     opt_result_t res;
     double f = INFINITY;
     if (opt_lm(&pr, &res) == 0 && isfinite(res.f)) {

@@ -186,18 +186,9 @@ static double fit2(model_t *m, const diag_pulse_t *p, double wv, double wo, int 
     diag_space(&q.sp, m, p, fixed);
     if (diag_sim_alloc(&q.sv, p->n) || diag_sim_alloc(&q.so, p->n)) goto done;
     opt_problem_t pr;
-    memset(&pr, 0, sizeof pr);
-    pr.n = q.sp.n;
-    pr.lo = q.sp.lo;
-    pr.hi = q.sp.hi;
+    diag_space_problem(&pr, &q.sp, (int)(2 * p->n), &q, budget);
     pr.f = sumsq;
     pr.resid = resid;
-    pr.m = (int)(2 * p->n);
-    pr.ctx = &q;
-    pr.seeds = q.sp.x0;
-    pr.n_seeds = 1;
-    pr.max_evals = budget;
-    pr.ftol = 1e-6;
     opt_result_t res;
     if (opt_lm(&pr, &res) == 0 && isfinite(res.f)) {
         to_model(&q, res.x);

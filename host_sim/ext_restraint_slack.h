@@ -82,4 +82,8 @@ void diag_space(diag_space_t *s, const model_t *m, const diag_pulse_t *p, const 
 /* Write the search vector x back into m's parameters. */
 void diag_space_apply(const diag_space_t *s, const double *x, model_t *m);
 
+/* A least-squares problem over space s for opt_lm: m residuals, budget
+ * evaluations, from s's start; the caller sets f and resid. */
+void diag_space_problem(opt_problem_t *pr, const diag_space_t *s, int m, void *ctx, long budget);
+
 #endif

@@ -26,6 +26,9 @@
 #define MAX_H_S 2e-5       /* integrator sub-step (stiff engine and barrier contacts) */
 #define MODEL_PAD_S 0.01   /* at-rest samples before impact, for the model's filter */
 #define MAX_PULSE_S 0.25
+#define FULL_EVALS 1200    /* LM budget of an extension fit */
+#define SCREEN_EVALS 300   /* ... and of each start's first look on a grid of more than */
+#define POLISH_STARTS 4    /* ... twice this many starts, this many of which go on */
 #ifndef DIAG_BASE_RUNS
 #define DIAG_BASE_RUNS 1
 #endif
@@ -432,16 +435,32 @@ int diag_fit_ext(model_t *m, const model_kind_t *k, const model_t *base, const d
     if (diag_sim_alloc(&s, p->n)) { diag_sim_free(&s); return -1; }
     double dmax = diag_simulate(base, p, &s) ? base->p[8] : s.dmax_m;
     diag_sim_free(&s);
-    double f = INFINITY;
     int ns = e->start(0, p->mass_kg, dmax, (double[DIAG_MAX_EXT_P]){0});
+    if (ns > EXT_MAX_START) ns = EXT_MAX_START;
+    /* on a large grid every start a short way, then the best few to
+     * convergence: most starts settle early in a poor basin, and the good
+     * basin is among the lowest after a few hundred evaluations (screening
+     * the engine's 7 starts to 3 lost fixed-seed case 23's best basin, so
+     * small grids run every start in full) */
+    model_t t[EXT_MAX_START];
+    double f[EXT_MAX_START];
+    int screen = ns > 2 * POLISH_STARTS;
     for (int i = 0; i < ns; i++) {
-        model_t t;
-        memset(&t, 0, sizeof t);
-        t.kind = k;
-        for (int j = 0; j < EXT_N_BASE; j++) t.p[j] = base->p[j];
-        e->start(i, p->mass_kg, dmax, t.p + EXT_N_BASE);
-        double g = lsq(&t, p, 1200);
-        if (g < f) { f = g; *m = t; }
+        memset(&t[i], 0, sizeof t[i]);
+        t[i].kind = k;
+        for (int j = 0; j < EXT_N_BASE; j++) t[i].p[j] = base->p[j];
+        e->start(i, p->mass_kg, dmax, t[i].p + EXT_N_BASE);
+        f[i] = lsq(&t[i], p, screen ? SCREEN_EVALS : FULL_EVALS);
     }
-    return isfinite(f) ? 0 : -1;
+    double best = INFINITY;
+    for (int r = 0; r < (screen ? POLISH_STARTS : ns); r++) {
+        int b = -1;
+        for (int i = 0; i < ns; i++)
+            if (isfinite(f[i]) && (b < 0 || f[i] < f[b])) b = i;
+        if (b < 0) break;
+        double g = screen ? lsq(&t[b], p, FULL_EVALS) : f[b];
+        f[b] = INFINITY;  /* taken */
+        if (g < best) { best = g; *m = t[b]; }
+    }
+    return isfinite(best) ? 0 : -1;
 }

@@ -18,7 +18,7 @@
 #include "model.h"
 
 #define EXT_N_BASE 17   /* parameters of the pwlpm, first in every extension */
-#define EXT_MAX_START 12
+#define EXT_MAX_START 18
 
 /* Where an extension's physics acts, on the augmented model's time line. */
 enum {

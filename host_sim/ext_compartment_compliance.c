@@ -49,10 +49,10 @@ static int start(int i, double mass_kg, double dmax_m, double *ext)
      * trade against each other (a light compartment on a soft link and a
      * heavy one on a stiff link delay the sensor alike), so a single share
      * lets the fit run to the share's bound */
-    static const double share[] = {0.6, 0.85}, f[] = {20, 40, 70, 100, 135};
+    static const double share[] = {0.6, 0.75, 0.9}, f[] = {20, 35, 55, 75, 100, 135};
     (void)dmax_m;
-    if (i < 10) { ext[0] = share[i / 5] * mass_kg; ext[1] = f[i % 5]; }
-    return 10;
+    if (i < 18) { ext[0] = share[i / 6] * mass_kg; ext[1] = f[i % 6]; }
+    return 18;
 }
 
 const ext_t ext_compartment_compliance = {&model_compartment_compliance, EXT_CONTACT, start, NULL, 0};

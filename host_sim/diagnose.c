@@ -57,11 +57,12 @@ static int pinned(const model_t *m, const diag_pulse_t *p)
  * after separation (the whole record without one, or with under three
  * blocks after it), offset / se of the residual's mean there, by batch
  * means (correlated noise, ringing), beyond Student's t at 1% two-sided (its
- * sign is not known beforehand), the 1% shared among the catalogue's tests. The record's zero is the mean of the raw
- * pre-impact samples: its error (raw spread / sqrt of their count, white
- * before the filter) reads as an offset from impact on exactly like a zero
- * shift, so it joins the standard error (Welch-Satterthwaite degrees of
- * freedom). ra2 holds the candidate's residual, s its simulation. */
+ * sign is not known beforehand), the 1% shared among the catalogue's tests
+ * (DIAG_Z_OFFSET). The record's zero is the mean of the raw pre-impact
+ * samples: its error (raw spread / sqrt of their count, white before the
+ * filter) reads as an offset from impact on exactly like a zero shift, so it
+ * joins the standard error (Welch-Satterthwaite degrees of freedom). ra2
+ * holds the candidate's residual, s its simulation. */
 static int offset_significant(const diag_cand_t *c, const double *ra2, size_t n, const diag_pulse_t *p,
                               const diag_sim_t *s, double t_end)
 {
@@ -113,7 +114,8 @@ static void confusable(diag_cand_t *cand, int n)
 static int low_band(const double *x, size_t n, const diag_pulse_t *p, double *lo, double *rms_low, double *rms_mid,
                     double *noise)
 {
-    size_t w_lo = (size_t)lround(1 / (p->dt_s * DIAG_SPLIT_HZ)) | 1, w_mid = (size_t)lround(1 / (p->dt_s * DIAG_MID_HZ)) | 1;
+    size_t w_lo = (size_t)lround(1 / (p->dt_s * DIAG_SPLIT_HZ)) | 1;
+    size_t w_mid = (size_t)lround(1 / (p->dt_s * DIAG_MID_HZ)) | 1;
     double a = 0, b = 0;
     if (diag_lowpass(x, n, w_lo, lo)) return -1;
     for (size_t i = 0; i < n; i++) a += lo[i] * lo[i];
@@ -365,7 +367,8 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
         if (low_band(ra2, n, p, lo, &low_aug, &mid_aug, &nl)) goto fail;
         double excess = r->rms_low_g * r->rms_low_g - nl * nl;
         r->noise_low_after_g = nl;
-        r->excess_explained = excess > 0 ? fmax(0, fmin(1, (r->rms_low_g * r->rms_low_g - low_aug * low_aug) / excess)) : 1;
+        double drop = r->rms_low_g * r->rms_low_g - low_aug * low_aug;
+        r->excess_explained = excess > 0 ? fmax(0, fmin(1, drop / excess)) : 1;
         r->complete = c->rmse_g <= DIAG_NOISE_FACTOR * r->sigma_g && low_aug <= r->low_factor * nl;
     } else {
         r->augmented = r->base;

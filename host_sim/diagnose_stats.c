@@ -91,8 +91,9 @@ static double band_ratio(double fs_hz, int cfc, double f_lo, double f_hi)
     double r = 1;
     if (x && y) {
         x[n / 2] = 1;
+        size_t w_hi = f_hi > 0 ? (size_t)lround(fs_hz / f_hi) | 1 : 0;
         int bad = j211_filter(x, x, n, fs_hz, cfc, J211_SAE) ||
-                  (f_hi > 0 ? diag_midpass(x, n, w_lo, (size_t)lround(fs_hz / f_hi) | 1, y) : diag_lowpass(x, n, w_lo, y));
+                  (f_hi > 0 ? diag_midpass(x, n, w_lo, w_hi, y) : diag_lowpass(x, n, w_lo, y));
         if (!bad) {
             double a = 0, b = 0;
             for (size_t i = 0; i < n; i++) { a += y[i] * y[i]; b += x[i] * x[i]; }
@@ -106,7 +107,10 @@ static double band_ratio(double fs_hz, int cfc, double f_lo, double f_hi)
 
 double diag_low_ratio_cfc(double fs_hz, int cfc, double f_hz) { return band_ratio(fs_hz, cfc, f_hz, 0); }
 
-double diag_mid_ratio_cfc(double fs_hz, int cfc, double f_lo, double f_hi) { return band_ratio(fs_hz, cfc, f_lo, f_hi); }
+double diag_mid_ratio_cfc(double fs_hz, int cfc, double f_lo, double f_hi)
+{
+    return band_ratio(fs_hz, cfc, f_lo, f_hi);
+}
 
 /* N_eff ratio of white noise through the CFC filter and then `passes`
  * moving averages of one period of f_hz (the impulse response of the chain) */

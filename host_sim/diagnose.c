@@ -35,15 +35,15 @@ static int in_region(const ext_t *e, const diag_sim_t *s, double t, double t_end
 }
 
 /* Does an extension parameter sit on its search bound (diagnose_fit.c's)?
- * A range's edge is no physical value, except where the bound is a physical
- * limit: unloading_ratio 1 is elastic unloading along a straight line, and
- * half the car is the lightest passenger compartment (diagnose_fit.c). */
+ * A range's edge is no physical value, except a lower bound flagged
+ * MP_LIMIT_LO: unloading_ratio 1 is elastic unloading along a straight
+ * line, and half the car is the lightest passenger compartment. */
 static int pinned(const model_t *m, const diag_pulse_t *p)
 {
     for (int i = EXT_N_BASE; i < m->kind->n_params; i++) {
         const model_param_t *q = &m->kind->params[i];
-        int lg = (q->flags & MP_LOG) != 0, lo_is_limit = !strcmp(q->name, "compartment_mass_kg");
-        if ((q->flags & MP_INPUT) || !strcmp(q->name, "unloading_ratio")) continue;
+        int lg = (q->flags & MP_LOG) != 0, lo_is_limit = (q->flags & MP_LIMIT_LO) != 0;
+        if (q->flags & MP_INPUT) continue;
         double lo, hi, v = m->p[i];
         diag_param_bounds(m, p, i, &lo, &hi);
         if (lg) { lo = log(lo); hi = log(hi); v = log(fmax(v, 1e-300)); }

@@ -15,7 +15,7 @@
 #include "ext.h"
 
 #define ZETA 0.1
-static const model_param_t params[] = {MODEL_PWLPM_PARAMS, {"compartment_mass_kg", 20, 5000, MP_LOG},
+static const model_param_t params[] = {MODEL_PWLPM_PARAMS, {"compartment_mass_kg", 20, 5000, MP_LOG | MP_LIMIT_LO},
                                        {"frequency_hz", 5, 150, MP_LOG}};
 extern const model_kind_t model_pwlpm;
 

@@ -17,7 +17,9 @@
 enum {
     MP_INPUT = 1u << 0,  /* set from the test (mass, impact speed, knots), not fitted */
     MP_LOG   = 1u << 1,  /* search on a log scale (stiffness, damping) */
-    MP_OPTIONAL = 1u << 2 /* a model file may omit the key; it then takes the value lo */
+    MP_OPTIONAL = 1u << 2, /* a model file may omit the key; it then takes the value lo */
+    MP_LIMIT_LO = 1u << 3  /* the lower bound a fit uses is a physical limit, not a range's edge:
+                              a fit may rest on it (the diagnosis's bound check) */
 };
 
 typedef struct {

@@ -8,11 +8,20 @@
 #include "svg.h"
 
 #define W 720
-#define H 300
-#define L 60
+#define H 310
+#define L 62
 #define R 20
-#define T 30
+#define T 46 /* title, then the legend row */
 #define B 40
+#define CHAR_W 6.2 /* mean advance of an 11 px sans-serif character */
+
+double svg_tick_step(double lo, double hi, int target)
+{
+    double raw = (hi - lo) / (target > 1 ? target : 1);
+    if (!(raw > 0) || !isfinite(raw)) return 1;
+    double mag = pow(10, floor(log10(raw))), f = raw / mag;
+    return mag * (f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10);
+}
 
 static FILE *open_tmp(const char *path, char *tmp, size_t len)
 {
@@ -28,48 +37,70 @@ static int close_tmp(FILE *f, const char *tmp, const char *path)
     return 0;
 }
 
+/* One legend entry at x: a line (or, for the shading, a box) and the label;
+ * returns the next entry's x. */
+static double legend_entry(FILE *f, double x, const char *label, const char *color, int box)
+{
+    if (box)
+        fprintf(f, "<rect x=\"%.1f\" y=\"%d\" width=\"18\" height=\"10\" fill=\"%s\" opacity=\"0.3\"/>\n", x,
+                T - 17, color);
+    else
+        fprintf(f, "<line x1=\"%.1f\" x2=\"%.1f\" y1=\"%d\" y2=\"%d\" stroke=\"%s\" stroke-width=\"2\"/>\n", x,
+                x + 18, T - 12, T - 12, color);
+    fprintf(f, "<text x=\"%.1f\" y=\"%d\" fill=\"%s\">%s</text>\n", x + 23, T - 8, box ? "#444" : color, label);
+    return x + 23 + CHAR_W * (double)strlen(label) + 16;
+}
+
 int svg_plot(const char *path, const char *title, const char *ylabel, double dt, size_t n,
              const svg_series_t *s, int ns, const diag_window_t *shade, int nshade)
 {
+    static const char shade_color[] = "#f4c542";
     char tmp[1100];
     double lo = INFINITY, hi = -INFINITY, tend = (double)(n ? n - 1 : 1) * dt * 1e3;
     for (int k = 0; k < ns; k++)
         for (size_t i = 0; i < n; i++)
             if (isfinite(s[k].y[i])) { lo = fmin(lo, s[k].y[i]); hi = fmax(hi, s[k].y[i]); }
     if (!(hi > lo)) { lo -= 1; hi += 1; }
-    double pad = 0.05 * (hi - lo);
-    lo -= pad;
-    hi += pad;
+    double ys = svg_tick_step(lo, hi, 5), ts = svg_tick_step(0, tend, 6);
+    lo = ys * floor(lo / ys - 1e-9);
+    hi = ys * ceil(hi / ys + 1e-9);
     FILE *f = open_tmp(path, tmp, sizeof tmp);
     if (!f) return -1;
 #define PX(t) (L + (W - L - R) * (t) / tend)
 #define PY(v) (T + (H - T - B) * (hi - (v)) / (hi - lo))
     fprintf(f, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" font-family=\"sans-serif\" "
                "font-size=\"11\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n", W, H);
+    fprintf(f, "<text x=\"%d\" y=\"16\" font-size=\"13\">%s</text>\n", L, title);
     for (int k = 0; k < nshade; k++)
-        fprintf(f, "<rect x=\"%.1f\" y=\"%d\" width=\"%.1f\" height=\"%d\" fill=\"#f4c542\" opacity=\"0.3\"/>\n",
+        fprintf(f, "<rect x=\"%.1f\" y=\"%d\" width=\"%.1f\" height=\"%d\" fill=\"%s\" opacity=\"0.3\"/>\n",
                 PX(shade[k].t_start_s * 1e3), T, PX(shade[k].t_end_s * 1e3) - PX(shade[k].t_start_s * 1e3) + 1,
-                H - T - B);
-    fprintf(f, "<text x=\"%d\" y=\"18\" font-size=\"13\">%s</text>\n", L, title);
+                H - T - B, shade_color);
+    /* ticks at whole multiples of the step; a tick's value printed with the
+       step's decimals (an exact zero, never -0 or 1e-17) */
+    int yd = ys < 1 ? (int)ceil(-log10(ys) - 1e-9) : 0, td = ts < 1 ? (int)ceil(-log10(ts) - 1e-9) : 0;
+    for (long i = lround(lo / ys); i <= lround(hi / ys); i++) {
+        double v = (double)i * ys;
+        fprintf(f, "<line x1=\"%d\" x2=\"%d\" y1=\"%.1f\" y2=\"%.1f\" stroke=\"%s\"/>\n", L, W - R, PY(v), PY(v),
+                i ? "#eee" : "#999");
+        fprintf(f, "<text x=\"%d\" y=\"%.1f\" text-anchor=\"end\">%.*f</text>\n", L - 4, PY(v) + 4, yd, i ? v : 0.0);
+    }
+    for (long i = 0; (double)i * ts <= tend * (1 + 1e-9); i++)
+        fprintf(f, "<text x=\"%.1f\" y=\"%d\" text-anchor=\"middle\">%.*f</text>\n", PX((double)i * ts), H - B + 14,
+                td, (double)i * ts);
     fprintf(f, "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" fill=\"none\" stroke=\"#444\"/>\n", L, T,
             W - L - R, H - T - B);
-    for (int i = 0; i <= 5; i++) {
-        double v = lo + (hi - lo) * i / 5, t = tend * i / 5;
-        fprintf(f, "<text x=\"%d\" y=\"%.1f\" text-anchor=\"end\">%.3g</text>\n", L - 4, PY(v) + 4, v);
-        fprintf(f, "<text x=\"%.1f\" y=\"%d\" text-anchor=\"middle\">%.0f</text>\n", PX(t), H - B + 14, t);
-    }
-    if (lo < 0 && hi > 0)
-        fprintf(f, "<line x1=\"%d\" x2=\"%d\" y1=\"%.1f\" y2=\"%.1f\" stroke=\"#bbb\"/>\n", L, W - R, PY(0), PY(0));
     fprintf(f, "<text x=\"%d\" y=\"%d\" text-anchor=\"middle\">time after impact (ms)</text>\n", (W + L) / 2, H - 8);
     fprintf(f, "<text x=\"14\" y=\"%d\" transform=\"rotate(-90 14 %d)\" text-anchor=\"middle\">%s</text>\n",
-            H / 2, H / 2, ylabel);
+            (H + T - B) / 2, (H + T - B) / 2, ylabel);
     size_t step = n > 1500 ? n / 1500 : 1;
+    double lx = L;
     for (int k = 0; k < ns; k++) {
         fprintf(f, "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"1.2\" points=\"", s[k].color);
         for (size_t i = 0; i < n; i += step) fprintf(f, "%.1f,%.1f ", PX((double)i * dt * 1e3), PY(s[k].y[i]));
-        fprintf(f, "\"/>\n<text x=\"%d\" y=\"%d\" fill=\"%s\">%s</text>\n", W - R - 160, T + 14 + 13 * k,
-                s[k].color, s[k].label);
+        fprintf(f, "\"/>\n");
+        lx = legend_entry(f, lx, s[k].label, s[k].color, 0);
     }
+    if (nshade) legend_entry(f, lx, "mismatch window", shade_color, 1);
     fprintf(f, "</svg>\n");
 #undef PX
 #undef PY

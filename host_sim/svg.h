@@ -17,7 +17,15 @@ typedef struct {
     const char *label, *color;
 } svg_series_t;
 
-/* Plot n samples at t_i = i * dt (ms on the axis) to path. 0 or -1. */
+/* Tick spacing for about `target` ticks over [lo, hi]: 1, 2 or 5 times a
+ * power of ten, the one nearest the raw spacing (Heckbert's nice numbers),
+ * so an axis reads 0, -10, -20 g rather than 5.08, -5.5, -16.1. */
+double svg_tick_step(double lo, double hi, int target);
+
+/* Plot n samples at t_i = i * dt (ms on the axis) to path: the value axis
+ * widened to whole ticks, light grid lines at the ticks, the zero line
+ * darker, the legend in a row between the title and the plot (never over
+ * the data), a legend entry for the shading when there is any. 0 or -1. */
 int svg_plot(const char *path, const char *title, const char *ylabel, double dt, size_t n,
              const svg_series_t *s, int ns, const diag_window_t *shade, int nshade);
 

@@ -9,6 +9,7 @@
  *   crashsynth --ring-only CASE OUT  case CASE with the ringing but without
  *                                  bias and white noise (what the ringing
  *                                  alone does to a fit)
+ * A leading --seed-base N draws the held-out cases of prove --seed-base N.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,14 +29,20 @@ static void line(const syn_case_t *c)
 int main(int argc, char **argv)
 {
     syn_case_t c;
+    unsigned long base = 0;
+    if (argc > 2 && !strcmp(argv[1], "--seed-base")) {
+        base = strtoul(argv[2], NULL, 10);
+        argv += 2;
+        argc -= 2;
+    }
     if (argc == 2 && !strcmp(argv[1], "--list")) {
-        for (int i = 0; i < syn_case_count(); i++) { syn_case_make(&c, i); line(&c); }
+        for (int i = 0; i < syn_case_count(); i++) { syn_case_make_seeded(&c, i, base); line(&c); }
         return 0;
     }
     if (argc == 3 && !strcmp(argv[1], "--all")) {
         char p[1024];
         for (int i = 0; i < syn_case_count(); i++) {
-            syn_case_make(&c, i);
+            syn_case_make_seeded(&c, i, base);
             snprintf(p, sizeof p, "%s/case_%02d.csv", argv[2], i);
             if (syn_case_write(&c, p)) { fprintf(stderr, "crashsynth: cannot write %s\n", p); return 1; }
         }
@@ -52,7 +59,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "crashsynth: case must be 0..%d\n", syn_case_count() - 1);
             return 2;
         }
-        syn_case_make(&c, (int)i);
+        syn_case_make_seeded(&c, (int)i, base);
         if (clean) c.noise.bias_g = c.noise.white_g = c.noise.ring_share = 0;
         if (no_ring) c.noise.ring_share = 0;
         if (ring_only) c.noise.bias_g = c.noise.white_g = 0;
@@ -60,6 +67,6 @@ int main(int argc, char **argv)
         line(&c);
         return 0;
     }
-    fprintf(stderr, "usage: crashsynth --list | [--clean|--no-ring|--ring-only] CASE OUT.csv | --all DIR\n");
+    fprintf(stderr, "usage: crashsynth [--seed-base N] --list | [--clean|--no-ring|--ring-only] CASE OUT.csv | --all DIR\n");
     return 2;
 }

@@ -210,6 +210,7 @@ static void sentence(diag_result_t *r, const diag_pulse_t *p)
 
 int diagnose(const diag_pulse_t *p, diag_result_t *r)
 {
+    diag_pulse_t pm;
     memset(r, 0, sizeof *r);
     r->best = -1;
     size_t n = p->n;
@@ -242,7 +243,16 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
             if (f < ssr0) { ssr0 = f; r->base = t; }
         }
     }
+    /* the sensor's mount (diag_simulate): each fit found its basin on the
+     * body's response; the mount's term is then added to every model and
+     * each polished with it. From here on every model carries it */
+    pm = *p;
+    pm.mount = 1;
+    p = &pm;
+    diag_polish(&r->base, p);
+    for (int i = 0; i < r->n_cand; i++) diag_polish(&r->cand[i].model, p);
     if (diag_simulate(&r->base, p, &r->sim_base)) goto fail;
+    r->mount_c = r->sim_base.mount_c;
 
     double peak = 0, dmax = 0;
     ssr0 = 0;

@@ -164,6 +164,7 @@ typedef struct {
     double neff_ratio;
     double low_ratio;       /* diag_low_ratio_cfc at DIAG_SPLIT_HZ */
     double mid_ratio;       /* diag_mid_ratio_cfc from DIAG_SPLIT_HZ to DIAG_MID_HZ */
+    int mount;              /* models carry the sensor mount's term (diag_simulate) */
     pulse_t cal;            /* the same window prepared for fit.h (host_sim/pulse.h) */
     int has_cal;
     /* restraint_slack hook (ext_restraint_slack.h): the occupant channel on
@@ -181,13 +182,21 @@ typedef struct {
     double t_mc, t_sep;         /* time of maximum crush, of separation (end if none) */
     double dmax_m;              /* maximum crush */
     double t_event;             /* effect-specific onset (ext_t.event), NAN if none */
+    double mount_c;             /* s^2: the sensor mount's a'' coefficient (diag_simulate) */
 } diag_sim_t;
 
 int diag_sim_alloc(diag_sim_t *s, size_t n);
 void diag_sim_free(diag_sim_t *s);
 
-/* Simulate model m over the pulse (filtered like the record). 0 or -1. */
+/* Simulate model m over the pulse (filtered like the record). With
+ * p->mount, as the sensor on its mount reads it: a - c a'', 0 <= c <=
+ * 1 / (2 pi DIAG_RING_HZ)^2, c fitted in closed form to the record
+ * (s->mount_c): a stiff mount's quasi-static response, the slow part of
+ * the structural ringing, which every sensor has. 0 or -1. */
 int diag_simulate(const model_t *m, const diag_pulse_t *p, diag_sim_t *s);
+
+/* The same with the mount fitted to channel rec (the occupant's). */
+int diag_simulate_channel(const model_t *m, const diag_pulse_t *p, diag_sim_t *s, const double *rec);
 
 /* Sum of squared acceleration residuals (g^2) of m over the pulse. */
 double diag_ssr(const model_t *m, const diag_pulse_t *p, diag_sim_t *scratch);
@@ -205,6 +214,9 @@ int diag_fit_ext(model_t *m, const model_kind_t *k, const model_t *base, const d
 /* Refit base m starting from the base part of an extension's fit `from`
  * (a second start for the base); keeps the better. Returns its SSR. */
 double diag_refit_base(model_t *m, const model_t *from, const diag_pulse_t *p);
+
+/* Levenberg-Marquardt from m's own values (in place); the SSR reached. */
+double diag_polish(model_t *m, const diag_pulse_t *p);
 
 /* Number of fitted (non-input) parameters. */
 int diag_n_free(const model_kind_t *k);
@@ -247,6 +259,7 @@ typedef struct {
     double excess_explained;           /* share of the excess over noise */
     double rebound_before_kmh, rebound_after_kmh;
     double t_mc, t_sep;
+    double mount_c;                    /* s^2: the base's sensor-mount coefficient (diag_simulate) */
     diag_sim_t sim_base, sim_aug;      /* kept for the report */
     struct diag_occ *occ;              /* restraint_slack hook: two-channel fits, NULL without --occupant */
 } diag_result_t;

@@ -129,7 +129,38 @@ static const ext_t *ext_of(const model_kind_t *k)
     return NULL;
 }
 
+/* The sensor's mount: a sensor on a mount of resonance w reads, below its
+ * ringing, a - a''/w^2 (the mount's quasi-static relative acceleration;
+ * ringing transfer y'' + 2 zeta w y' + w^2 y = -a). Its coefficient
+ * c = scale / w^2 is linear in the model's output, so it is solved in closed
+ * form against the channel `rec` (least squares, c from 0 to a unit mount at
+ * the lowest ringing, 1 / (2 pi DIAG_RING_HZ)^2). Every model carries it. */
+static void mount(diag_sim_t *s, const double *rec, size_t n, double dt)
+{
+    double rd = 0, dd = 0, *a = s->a_g, cmax = 1 / pow(2 * M_PI * DIAG_RING_HZ, 2);
+    for (size_t i = 1; i + 1 < n; i++) {
+        double d2 = (a[i + 1] - 2 * a[i] + a[i - 1]) / (dt * dt);
+        rd += (a[i] - rec[i]) * d2;
+        dd += d2 * d2;
+    }
+    double c = dd > 0 ? fmin(fmax(rd / dd, 0), cmax) : 0;
+    s->mount_c = c;
+    if (c == 0) return;
+    /* in place: a[i-1] is already corrected, so keep the old value */
+    double prev = a[0];
+    for (size_t i = 1; i + 1 < n; i++) {
+        double cur = a[i];
+        a[i] -= c * (a[i + 1] - 2 * cur + prev) / (dt * dt);
+        prev = cur;
+    }
+}
+
 int diag_simulate(const model_t *m, const diag_pulse_t *p, diag_sim_t *s)
+{
+    return diag_simulate_channel(m, p, s, p->a_g);
+}
+
+int diag_simulate_channel(const model_t *m, const diag_pulse_t *p, diag_sim_t *s, const double *rec)
 {
     model_sys_t sys;
     char err[128];
@@ -173,6 +204,8 @@ int diag_simulate(const model_t *m, const diag_pulse_t *p, diag_sim_t *s)
     memmove(a, a + pad, p->n * sizeof *a);
     for (size_t i = 0; i < p->n; i++)
         if (!isfinite(a[i])) return -1;
+    if (p->mount) mount(s, rec, p->n, p->dt_s);
+    else s->mount_c = 0;
     return 0;
 }
 
@@ -303,6 +336,8 @@ static double lsq(model_t *m, const diag_pulse_t *p, long budget)
     diag_sim_free(&q.s);
     return f;
 }
+
+double diag_polish(model_t *m, const diag_pulse_t *p) { return lsq(m, p, FULL_EVALS); }
 
 /* Hat-function weights of a 4-knot curve at u (ends held). */
 static void hats(const double *at, double u, double *w)

@@ -141,7 +141,7 @@ static int sim2(const model_t *m, const diag_pulse_t *p, diag_sim_t *sv, diag_si
 {
     model_t o = *m;
     o.kind = &occ_view;
-    return diag_simulate(m, p, sv) || diag_simulate(&o, p, so) ? -1 : 0;
+    return diag_simulate(m, p, sv) || diag_simulate_channel(&o, p, so, p->occ_a_g) ? -1 : 0;
 }
 
 static int resid(const double *x, double *r, void *ctx)

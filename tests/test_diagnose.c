@@ -162,6 +162,26 @@ int main(void)
             CHECK(diag_simulate(&m, &p, &s) == 0, "simulate sensor_offset");
             /* the crush force of the floor values is ~1e-3 g: the sensor reads the offset */
             CHECK_NEAR(s.a_g[1000], 1.25, 0.003, "offset read at 0.1 s (g)");
+            /* the sensor mount: a linear spring (k 1e6 N/m, a 4.1 Hz half
+               sine of 1500 kg) read as a - c a''. A record built with a known
+               c (by the second difference, independently of diagnose_fit.c)
+               gives c back; beyond a unit mount at 150 Hz, 1/(2 pi 150)^2 =
+               1.126e-6 s^2, it stops there; of the wrong sign (a mount
+               reads -a''/w^2, never +) it is 0 */
+            m.kind = model_kind("pwlpm");
+            for (int j = 2; j < 6; j++) m.p[j] = 1e6;
+            for (int j = 9; j < 13; j++) m.p[j] = 1;
+            CHECK(diag_simulate(&m, &p, &s) == 0, "simulate a linear spring");
+            static double clean[NS];
+            memcpy(clean, s.a_g, sizeof clean);
+            const double cs[3] = {4e-7, 3e-6, -4e-7}, want[3] = {4e-7, 1 / (4 * M_PI * M_PI * 150 * 150), 0};
+            for (int k = 0; k < 3; k++) {
+                for (int i = 1; i + 1 < NS; i++)
+                    a0[i] = clean[i] - cs[k] * (clean[i + 1] - 2 * clean[i] + clean[i - 1]) / (p.dt_s * p.dt_s);
+                CHECK(diag_simulate(&m, &p, &s) == 0, "simulate against the mounted record");
+                CHECK_NEAR(s.mount_c, want[k], 1e-3 * 4e-7, "mount coefficient (s^2)");
+            }
+            memset(a0, 0, sizeof a0);
             diag_sim_free(&s);
         }
     }

@@ -241,8 +241,12 @@ void syn_case_make_seeded(syn_case_t *c, int index, unsigned long seed_base)
 /* Structural ringing: the sensor sits on a lightly damped local mode
  * (mount, floor panel) that the body's acceleration a(t) drives at its
  * base. Relative motion y'' + 2 zeta w y' + w^2 y = -a; the ringing the
- * sensor adds is y'' (its low-frequency part, -a''/w^2, is negligible, so the
- * ringing carries no slow, physics-like distortion). Semi-implicit Euler at
+ * sensor adds is y''. Its low-frequency part, -a''/w^2 times the scale set
+ * below, is small but not negligible: on held-out control 11 (seed base
+ * 2000) it reads -0.02 g at 15-40 ms and +0.03..0.06 g at 55-100 ms after
+ * CFC 60, 0.1-0.25% of the 24 g peak, yet several times the white noise
+ * below 40 Hz; a real mount does the same (crashsim diagnose models it as the
+ * sensor mount's term). Semi-implicit Euler at
  * 20 sub-steps per sample (stable well past 900 Hz at 10 kHz). */
 static void ring_mode(const double *a, size_t n, double fs, double f_hz, double zeta, double *out)
 {

@@ -172,6 +172,7 @@ int main(void)
             for (int j = 2; j < 6; j++) m.p[j] = 1e6;
             for (int j = 9; j < 13; j++) m.p[j] = 1;
             CHECK(diag_simulate(&m, &p, &s) == 0, "simulate a linear spring");
+            p.mount = 1; /* from here the models carry the mount's term */
             static double clean[NS];
             memcpy(clean, s.a_g, sizeof clean);
             const double cs[3] = {4e-7, 3e-6, -4e-7}, want[3] = {4e-7, 1 / (4 * M_PI * M_PI * 150 * 150), 0};

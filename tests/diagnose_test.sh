@@ -19,7 +19,7 @@ build/crashsynth 35 "$tmp/c35.csv" >/dev/null
 $bin diagnose "$tmp/c35.csv" --mass 2001.2 --v0 63.2 --json --out "$tmp/out" --report "$tmp/rep" >"$tmp/j" 2>"$tmp/err"
 rc=$?; [ $rc -eq 0 ] && pass || flunk "diagnose case 35: rc $rc $(cat "$tmp/err")"
 for k in finding complete explanation mismatch candidates params fit_before fit_after rmse_accel_g rmse_vel_kmh \
-         rmse_disp_cm sg_m sg_p sg_c delta_ic effect; do
+         rmse_disp_cm sg_m sg_p sg_c delta_ic effect sensor_mount_c_s2; do
     grep -q "\"$k\":" "$tmp/j" && pass || flunk "JSON key $k missing"
 done
 grep -q '"finding": "sensor_offset"' "$tmp/j" && pass || flunk "case 35 (offset 18.8% of peak): $(grep finding "$tmp/j")"
@@ -51,9 +51,13 @@ done
 # controls whose noise once alarmed: control 3's pulse-driven ringing left a
 # low-band misfit 5 times the white noise there (`unexplained` before the
 # noise was also read from the 40-100 Hz band), control 1's zero error was
-# taken for braking friction; the truth has no effect, so both are `none`
-for c in 1 3; do
-    build/crashsynth $c "$tmp/ctl$c.csv" >/dev/null
+# taken for braking friction, held-out control 11 of seed base 2000 ("b11")
+# had its ringing's slow part taken for a compliant barrier (delta BIC -10.1
+# before every model carried the sensor mount's term); the truth has no
+# effect, so all are `none`
+for c in 1 3 b11; do
+    case $c in b*) build/crashsynth --seed-base 2000 ${c#b} "$tmp/ctl$c.csv" >/dev/null ;;
+               *) build/crashsynth $c "$tmp/ctl$c.csv" >/dev/null ;; esac
     m=$(grep '^mass_kg' "$tmp/ctl$c.csv.truth" | cut -d' ' -f3); v=$(grep '^v0_kmh' "$tmp/ctl$c.csv.truth" | cut -d' ' -f3)
     $bin diagnose "$tmp/ctl$c.csv" --mass "$m" --v0 "$v" --json > "$tmp/jk" 2>/dev/null
     grep -q '"finding": "none"' "$tmp/jk" && pass || flunk "control $c: $(grep '"finding"' "$tmp/jk")"

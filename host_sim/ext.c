@@ -16,6 +16,12 @@ const ext_t *ext_at(int i)
     return i >= 0 && i < (int)(sizeof catalogue / sizeof catalogue[0]) ? catalogue[i] : NULL;
 }
 
+int ext_grid_start(int i, const double *share, int n_share, const double *f, int nf, double mass_kg, double *ext)
+{
+    if (i < n_share * nf) { ext[0] = share[i / nf] * mass_kg; ext[1] = f[i % nf]; }
+    return n_share * nf;
+}
+
 int ext_derived(const ext_t *e, const double *p, double dmax_m, const char **name, double *val, int max)
 {
     if (e == &ext_unloading_hysteresis && max > 0) {

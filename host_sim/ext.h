@@ -45,6 +45,12 @@ typedef struct {
 /* The catalogue in a fixed order; NULL past the end. */
 const ext_t *ext_at(int i);
 
+/* Start i of a grid over a mass (a share of the car) and a frequency, the
+ * shares slowest: ext[0] = share[i / nf] * mass_kg, ext[1] = f[i % nf].
+ * For two-parameter elements whose mass and stiffness trade against each
+ * other (barrier face, compartment). Returns the grid's size. */
+int ext_grid_start(int i, const double *share, int n_share, const double *f, int nf, double mass_kg, double *ext);
+
 /* Derived parameters reported beside the fitted ones (e.g. the permanent
  * crush of unloading_hysteresis): fills up to max names and values. */
 int ext_derived(const ext_t *e, const double *p, double dmax_m, const char **name, double *val, int max);

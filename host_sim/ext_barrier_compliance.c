@@ -34,10 +34,9 @@ static int start(int i, double mass_kg, double dmax_m, double *ext)
      * compartment's: they trade against each other, and a heavy face on a
      * soft support (a barrier nearly as heavy as the car at 12-18 Hz) is a
      * basin the former three starts (half the car at 15, 30, 60 Hz) missed */
-    static const double share[] = {0.3, 0.6, 1.2}, f[] = {8, 12, 18, 27, 40, 60};
+    static const double share[] = {0.3, 0.6, 1.2}, f[] = {10, 22, 50};
     (void)dmax_m;
-    if (i < 18) { ext[0] = share[i / 6] * mass_kg; ext[1] = f[i % 6]; }
-    return 18;
+    return ext_grid_start(i, share, 3, f, 3, mass_kg, ext);
 }
 
 const ext_t ext_barrier_compliance = {&model_barrier_compliance, EXT_CONTACT, start, NULL, 0};

@@ -51,8 +51,7 @@ static int start(int i, double mass_kg, double dmax_m, double *ext)
      * lets the fit run to the share's bound */
     static const double share[] = {0.6, 0.75, 0.9}, f[] = {20, 35, 55, 75, 100, 135};
     (void)dmax_m;
-    if (i < 18) { ext[0] = share[i / 6] * mass_kg; ext[1] = f[i % 6]; }
-    return 18;
+    return ext_grid_start(i, share, 3, f, 6, mass_kg, ext);
 }
 
 const ext_t ext_compartment_compliance = {&model_compartment_compliance, EXT_CONTACT, start, NULL, 0};

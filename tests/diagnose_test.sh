@@ -25,6 +25,7 @@ done
 grep -q '"finding": "sensor_offset"' "$tmp/j" && pass || flunk "case 35 (offset 18.8% of peak): $(grep finding "$tmp/j")"
 [ -s "$tmp/out/base.model" ] && [ -s "$tmp/out/augmented.model" ] && pass || flunk "model files"
 [ -s "$tmp/rep/index.html" ] && [ -s "$tmp/rep/residual.svg" ] && pass || flunk "report files"
+grep -q "sensor mount term c = " "$tmp/rep/index.html" && pass || flunk "index.html lacks the sensor mount's term"
 if $bin simulate "$tmp/out/augmented.model" >/dev/null 2>"$tmp/err"; then pass; else flunk "simulate augmented.model: $(cat "$tmp/err")"; fi
 
 # the core against the generator's independent truth (RK4 at 1 us, own force

@@ -104,7 +104,7 @@ static void print_json(const diag_result_t *r)
     printf(", \"noise_low_band_after_g\": "); json_num(r->noise_low_after_g);
     printf(", \"n_eff_low_band\": "); json_num(r->n_eff_low);
     printf(", \"low_band_factor\": "); json_num(r->low_factor);
-    printf(", \"sensor_mount_c_s2\": "); json_num(r->mount_c);
+    printf(", \"sensor_mount_c_s2\": "); json_num(r->sim_base.mount_c);
     printf("},\n  \"occupant_channel\": %s", r->occ ? "true" : "false");
     if (r->occ) {
         printf(",\n  \"fit_occupant\": {\"rmse_before_g\": "); json_num(r->occ->rmse_before_g);
@@ -132,9 +132,9 @@ static void print_text(const diag_result_t *r)
     printf("finding: %s%s\n%s\n", r->finding, r->best >= 0 && !r->complete ? " (incomplete)" : "", r->explanation);
     printf("noise %.3f g (pre-impact %.3f g, residual above %.0f Hz %.3f g), N_eff %.0f\n", r->sigma_g,
            r->sigma_pre_g, DIAG_SPLIT_HZ, r->sigma_hf_g, r->n_eff);
-    if (r->mount_c > 0) /* a unit mount of this quasi-static response resonates at 1 / (2 pi sqrt c) */
-        printf("sensor mount: a - c a'' with c = %.3g s^2 (a unit mount at %.0f Hz)\n", r->mount_c,
-               1 / (2 * M_PI * sqrt(r->mount_c)));
+    double c = r->sim_base.mount_c;
+    if (c > 0) /* a unit mount of this quasi-static response resonates at 1 / (2 pi sqrt c) */
+        printf("sensor mount: a - c a'' with c = %.3g s^2 (a unit mount at %.0f Hz)\n", c, 1 / (2 * M_PI * sqrt(c)));
     for (int i = 0; i < r->n_win; i++)
         printf("mismatch %.1f-%.1f ms  %-22s %s\n", 1e3 * r->win[i].t_start_s, 1e3 * r->win[i].t_end_s,
                diag_phase_name(r->win[i].phase), diag_quantity_name(r->win[i].quantity));

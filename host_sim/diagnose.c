@@ -252,7 +252,6 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
     diag_polish(&r->base, p);
     for (int i = 0; i < r->n_cand; i++) diag_polish(&r->cand[i].model, p);
     if (diag_simulate(&r->base, p, &r->sim_base)) goto fail;
-    r->mount_c = r->sim_base.mount_c;
 
     double peak = 0, dmax = 0;
     ssr0 = 0;

@@ -262,7 +262,6 @@ typedef struct {
     double excess_explained;           /* share of the excess over noise */
     double rebound_before_kmh, rebound_after_kmh;
     double t_mc, t_sep;
-    double mount_c;                    /* s^2: the base's sensor-mount coefficient (diag_simulate) */
     diag_sim_t sim_base, sim_aug;      /* kept for the report */
     struct diag_occ *occ;              /* restraint_slack hook: two-channel fits, NULL without --occupant */
 } diag_result_t;

@@ -160,7 +160,7 @@ int svg_report(const char *dir, const char *source, const diag_pulse_t *p, const
                 r->cand[i].delta_ic, r->cand[i].rmse_g, r->cand[i].valid ? "" : r->cand[i].why_not);
     fprintf(f, "</table>\n<p>noise %.3f g, N_eff %.0f; sensor mount term c = %.3g s^2 (every model reads a - c a'')</p>\n"
                "<img src=\"accel.svg\"><br><img src=\"residual.svg\"><br><img src=\"velocity.svg\">\n</body></html>\n",
-            r->sigma_g, r->n_eff, r->mount_c);
+            r->sigma_g, r->n_eff, r->sim_base.mount_c);
     rc = close_tmp(f, tmp, path);
 done:
     if (rc) snprintf(err, errlen, "%s: cannot write the report", dir);

@@ -85,11 +85,10 @@ double syn_truth_run(const syn_truth_t *t, int effect_off, double fs_hz, size_t 
 double syn_truth_run2(const syn_truth_t *t, int effect_off, double fs_hz, size_t n, double *acc, double *occ,
                       double *dmax_m);
 
-/* Draw case `index` of the proof set (fixed seed per index). */
-void syn_case_make(syn_case_t *c, int index);
-/* The same case drawn from another seed family: seed_base 0 is the fixed
- * proof set; any other value gives held-out cases of the same design (same
- * effect and tier per index) for development. */
+/* Draw case `index` of the proof set from a seed family: seed_base 0 is the
+ * fixed proof set (a fixed seed per index); any other value gives held-out
+ * cases of the same design (same effect and tier per index) for
+ * development. */
 void syn_case_make_seeded(syn_case_t *c, int index, unsigned long seed_base);
 
 /* Total number of cases in the proof set. */

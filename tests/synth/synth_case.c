@@ -167,8 +167,6 @@ static void draw_effect(syn_case_t *c, rng_t *r, int slot)
     }
 }
 
-void syn_case_make(syn_case_t *c, int index) { syn_case_make_seeded(c, index, 0); }
-
 void syn_case_make_seeded(syn_case_t *c, int index, unsigned long seed_base)
 {
     memset(c, 0, sizeof *c);

@@ -71,7 +71,7 @@ static void deflection(const lpm_state_t *s, const lpm_elem_t *e, cs_real *d, cs
 
 void lpm_eval(lpm_state_t *s, const lpm_model_t *m)
 {
-    for (int i = 0; i < m->n_mass; i++) s->acc[i] = 0;
+    for (int i = 0; i < m->n_mass; i++) s->acc[i] = s->load_n[i];
     for (int j = 0; j < m->n_elem; j++) {
         const lpm_elem_t *e = &m->elem[j];
         cs_real d, dd, f;
@@ -91,12 +91,19 @@ void lpm_init(lpm_state_t *s, const lpm_model_t *m, const cs_real *v0_ms)
         s->x[i] = 0;
         s->v[i] = i < m->n_mass ? v0_ms[i] : 0;
         s->acc[i] = 0;
+        s->load_n[i] = 0;
     }
     for (int j = 0; j < LPM_MAX_ELEM; j++) {
         s->dmax[j] = 0;
         s->force[j] = 0;
     }
     lpm_eval(s, m);
+}
+
+void lpm_set_load(lpm_state_t *s, const lpm_model_t *m, int i, cs_real force_n)
+{
+    s->acc[i] += (force_n - s->load_n[i]) / m->mass_kg[i];
+    s->load_n[i] = force_n;
 }
 
 void lpm_step(lpm_state_t *s, const lpm_model_t *m, cs_real dt, int substeps)

@@ -82,6 +82,8 @@ typedef struct {
     cs_real acc[LPM_MAX_MASS];      /* m/s^2, at (t, x, v) */
     cs_real force[LPM_MAX_ELEM];    /* N, element forces at (t, x, v) */
     cs_real dmax[LPM_MAX_ELEM];     /* m, deepest deflection so far */
+    cs_real load_n[LPM_MAX_MASS];   /* N, a known external force on each mass
+                                       (lpm_set_load; 0 from lpm_init) */
 } lpm_state_t;
 
 /* Value of a curve at u; extrapolate: continue the end segments linearly and
@@ -100,6 +102,12 @@ void lpm_init(lpm_state_t *s, const lpm_model_t *m, const cs_real *v0_ms);
 /* Recompute force[] and acc[] from the current t, x, v, dmax (call after
  * setting a state by hand, e.g. from measured crush and velocity). */
 void lpm_eval(lpm_state_t *s, const lpm_model_t *m);
+
+/* Set the external force on mass i to force_n (N, + forward) and update
+ * acc[] to it; it holds through the following steps until set again (a
+ * measured load, e.g. an occupant's belt force on the body, sample by
+ * sample). */
+void lpm_set_load(lpm_state_t *s, const lpm_model_t *m, int i, cs_real force_n);
 
 /* Advance by dt in `substeps` equal sub-steps (>= 1). */
 void lpm_step(lpm_state_t *s, const lpm_model_t *m, cs_real dt, int substeps);

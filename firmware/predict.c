@@ -88,6 +88,7 @@ static void start(predict_t *p, const kin_result_t *r, uint32_t k, cs_real asi_s
     for (int i = 0; i < LPM_MAX_MASS; i++) {
         p->s.x[i] = i < m->n_mass ? x : 0;
         p->s.v[i] = i < m->n_mass ? v : 0;
+        p->s.load_n[i] = 0;
     }
     for (int e = 0; e < LPM_MAX_ELEM; e++) {
         cs_real d = 0;

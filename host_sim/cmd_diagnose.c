@@ -1,9 +1,11 @@
 /* cmd_diagnose.c - `crashsim diagnose FILE [--mass KG] [--v0 KMH] [--json]
- * [--report DIR] [--out DIR] [--occupant FILE [--occupant-kg KG]]`: fit the
+ * [--report DIR] [--out DIR] [--occupant FILE [--occupant-kg KG]]
+ * [--start MODEL]`: fit the
  * base model, locate the mismatch, test the catalogue, say what physics is
  * missing (diagnose.h). With an occupant channel (same rate and time base),
  * restraint_slack is tested too (ext_restraint_slack.h); without one it is
- * not offered.
+ * not offered. --start adds a model file (pwlpm or a vehicle-channel
+ * extension) as one more start for its kind's fit.
  * Exit 0 whether or not something is found; 1 on bad input, 2 on usage. */
 #include <errno.h>
 #include <math.h>
@@ -20,7 +22,7 @@
 static int usage(void)
 {
     fprintf(stderr, "usage: crashsim diagnose FILE [--mass KG] [--v0 KMH] [--json] [--report DIR] [--out DIR] "
-                    "[--occupant FILE [--occupant-kg KG]]\n");
+                    "[--occupant FILE [--occupant-kg KG]] [--start MODEL]\n");
     return 2;
 }
 
@@ -168,7 +170,7 @@ static int write_models(const char *dir, const diag_result_t *r, char *err, size
 
 int cmd_diagnose(int argc, char **argv)
 {
-    const char *file = NULL, *report = NULL, *out = NULL, *occupant = NULL;
+    const char *file = NULL, *report = NULL, *out = NULL, *occupant = NULL, *start = NULL;
     double mass = 0, v0 = 0, occ_kg = OCC_DEFAULT_KG;
     int json = 0;
     for (int i = 0; i < argc; i++) {
@@ -185,6 +187,7 @@ int cmd_diagnose(int argc, char **argv)
         } else if (!strcmp(a, "--report") && i + 1 < argc) report = argv[++i];
         else if (!strcmp(a, "--out") && i + 1 < argc) out = argv[++i];
         else if (!strcmp(a, "--occupant") && i + 1 < argc) occupant = argv[++i];
+        else if (!strcmp(a, "--start") && i + 1 < argc) start = argv[++i];
         else if (a[0] == '-' && a[1]) return usage();
         else if (!file) file = a;
         else return usage();
@@ -192,6 +195,11 @@ int cmd_diagnose(int argc, char **argv)
     if (!file) return usage();
 
     char err[512];
+    model_t sm;
+    if (start && (model_file_read(&sm, start, err, sizeof err) || diag_start_check(&sm, err, sizeof err))) {
+        fprintf(stderr, "crashsim diagnose: %s\n", err);
+        return 1;
+    }
     record_t rec;
     if (record_read(&rec, file, err, sizeof err)) {
         fprintf(stderr, "crashsim diagnose: %s\n", err);
@@ -209,6 +217,11 @@ int cmd_diagnose(int argc, char **argv)
             record_free(&occ);
         }
         if (rc) { fprintf(stderr, "crashsim diagnose: %s\n", err); diag_pulse_free(&p); return 1; }
+    }
+    if (start) {
+        sm.p[0] = p.mass_kg; /* the record's mass and speed */
+        sm.p[1] = p.v0_ms * 3.6;
+        p.start = &sm;
     }
     diag_result_t r;
     if (diagnose(&p, &r)) {

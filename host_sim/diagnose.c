@@ -210,7 +210,8 @@ static void sentence(diag_result_t *r, const diag_pulse_t *p)
 
 int diagnose(const diag_pulse_t *p, diag_result_t *r)
 {
-    diag_pulse_t pm;
+    diag_pulse_t pm = *p, po = *p;
+    p = &pm;
     memset(r, 0, sizeof *r);
     r->best = -1;
     size_t n = p->n;
@@ -246,10 +247,22 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
     /* the sensor's mount (diag_simulate): each fit found its basin on the
      * body's response; the mount's term is then added to every model and
      * each polished with it. From here on every model carries it */
-    pm = *p;
     pm.mount = 1;
-    p = &pm;
+    /* with the occupant channel, its belt load on the body is measured
+     * physics the vehicle's models carry from here on too; the two-channel
+     * fits (restraint_slack) hold the occupant themselves and start from
+     * the base without it */
+    po.mount = 1;
+    model_t occ_start = r->base;
+    if (p->occ_a_g) diag_polish(&occ_start, &po);
+    pm.occ_load = p->occ_a_g != NULL;
     diag_polish(&r->base, p);
+    if (p->occ_load) {
+        /* the load shifts the crush law the unloaded fit found: the base is
+         * fitted again with it, and the better of the two kept */
+        model_t t;
+        if (!diag_fit_base(&t, p) && diag_polish(&t, p) < diag_ssr(&r->base, p, &s)) r->base = t;
+    }
     for (int i = 0; i < r->n_cand; i++) diag_polish(&r->cand[i].model, p);
     if (diag_simulate(&r->base, p, &r->sim_base)) goto fail;
 
@@ -351,7 +364,7 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
     }
     confusable(r->cand, r->n_cand);
     /* restraint_slack hook (ext_restraint_slack.h): two channels, its own base */
-    if (p->occ_a_g && r->n_cand < DIAG_MAX_CAND && !diag_occ_candidate(p, &r->base, &r->cand[r->n_cand], &r->occ)) {
+    if (p->occ_a_g && r->n_cand < DIAG_MAX_CAND && !diag_occ_candidate(&po, &occ_start, &r->cand[r->n_cand], &r->occ)) {
         diag_occ_rebase(r->occ, r->cand, r->n_cand, n, r->n_eff, ic0);
         r->n_cand++;
     }

@@ -173,6 +173,11 @@ typedef struct {
     /* restraint_slack hook (ext_restraint_slack.h): the occupant channel on
      * the same grid, NULL without --occupant */
     double *occ_a_g, occ_sigma_pre_g, occ_kg;
+    double *occ_low_g;      /* occ_a_g below DIAG_SPLIT_HZ: the belt's load without
+                               the occupant sensor's ringing */
+    int occ_load;           /* the vehicle's models carry that load (diag_simulate) */
+    const model_t *start;   /* NULL, or one more start for its kind's fit
+                               (diag_fit_base, diag_fit_ext; diagnose --start) */
 } diag_pulse_t;
 
 /* Prepare the pulse from channel 0 of r. Returns 0 or -1 with err. */
@@ -195,7 +200,11 @@ void diag_sim_free(diag_sim_t *s);
  * p->mount, as the sensor on its mount reads it: a - c a'', 0 <= c <=
  * 1 / (2 pi DIAG_RING_HZ)^2, c fitted in closed form to the record
  * (s->mount_c): a stiff mount's quasi-static response, the slow part of
- * the structural ringing, which every sensor has. 0 or -1. */
+ * the structural ringing, which every sensor has. With p->occ_load, a
+ * model without an occupant of its own carries the measured one's: the
+ * occupant's mass leaves the sensor's body, which feels the belt's
+ * reaction -occ_kg * occ_low_g * g0 sample by sample (the force that holds
+ * the occupant back pushes the body forward). 0 or -1. */
 int diag_simulate(const model_t *m, const diag_pulse_t *p, diag_sim_t *s);
 
 /* The same with the mount fitted to channel rec (the occupant's). */
@@ -203,6 +212,10 @@ int diag_simulate_channel(const model_t *m, const diag_pulse_t *p, diag_sim_t *s
 
 /* Sum of squared acceleration residuals (g^2) of m over the pulse. */
 double diag_ssr(const model_t *m, const diag_pulse_t *p, diag_sim_t *scratch);
+
+/* May m be a start (diag_pulse_t.start)? Its kind must be the pwlpm or a
+ * vehicle-channel extension of the catalogue. 0, or -1 with err. */
+int diag_start_check(const model_t *m, char *err, size_t errlen);
 
 /* Fit the base pwlpm to the pulse: the calibration's global fit (fit.h:
  * NNLS seeds, DE, LM) and equation-error NNLS starts on a knot grid, each

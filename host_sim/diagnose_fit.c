@@ -104,7 +104,8 @@ void diag_pulse_free(diag_pulse_t *p)
     if (p->has_cal) pulse_free(&p->cal);
     p->has_cal = 0;
     free(p->occ_a_g); /* restraint_slack hook */
-    p->occ_a_g = NULL;
+    free(p->occ_low_g);
+    p->occ_a_g = p->occ_low_g = NULL;
 }
 
 int diag_sim_alloc(diag_sim_t *s, size_t n)
@@ -171,6 +172,11 @@ int diag_simulate_channel(const model_t *m, const diag_pulse_t *p, diag_sim_t *s
     int sub = (int)ceil(p->dt_s / MAX_H_S);
     cs_real v0[LPM_MAX_MASS];
     for (int i = 0; i < LPM_MAX_MASS; i++) v0[i] = (cs_real)sys.v0_ms[i];
+    int k = sys.sensor, load = p->occ_load && p->occ_low_g && !(e && e->needs_occupant);
+    if (load) {
+        if (!(sys.lpm.mass_kg[k] > p->occ_kg)) return -1;
+        sys.lpm.mass_kg[k] -= (cs_real)p->occ_kg;
+    }
     lpm_state_t st;
     lpm_init(&st, &sys.lpm, v0);
     const lpm_elem_t *c = &sys.lpm.elem[0];
@@ -182,7 +188,7 @@ int diag_simulate_channel(const model_t *m, const diag_pulse_t *p, diag_sim_t *s
     double *a = s->a_g;
     for (size_t i = 0; i < pad; i++) a[i] = 0;
     for (size_t i = 0; i < p->n; i++) {
-        int k = sys.sensor;
+        if (load) lpm_set_load(&st, &sys.lpm, k, (cs_real)(-p->occ_kg * p->occ_low_g[i] * G0));
         a[pad + i] = st.acc[k] / G0 + sys.offset_g;
         s->v_ms[i] = st.v[k];
         s->x_m[i] = st.x[k];
@@ -354,13 +360,15 @@ static void hats(const double *at, double u, double *w)
     w[3] = 1;
 }
 
-/* Equation error -m a = k(x) x + c(v) v over the contact, for knots xk, vk;
- * returns the residual norm, fills the eight knot values. */
+/* Equation error -m a = k(x) x + c(v) v over the contact, for knots xk, vk
+ * (with the occupant's load, m a = (m - mo) a + mo a_occupant); returns the
+ * residual norm, fills the eight knot values. */
 static double eq_error(const diag_pulse_t *p, const double *xk, const double *vk, double *kc)
 {
     double G[64] = {0}, h[8] = {0}, row[8], wk[4], wc[4], cost = 0;
     for (size_t i = 0; i < p->n; i++) {
         double x = p->x_m[i], v = p->v_ms[i], f = -p->mass_kg * p->a_g[i] * G0;
+        if (p->occ_load && p->occ_low_g) f += p->occ_kg * (p->a_g[i] - p->occ_low_g[i]) * G0;
         if (x <= 0 || f <= 0) continue;
         if (v < 0 && i > 0 && p->v_ms[i - 1] < 0 && f < 0.02 * p->mass_kg * G0) break;
         hats(xk, x, wk);
@@ -431,6 +439,11 @@ int diag_fit_base(model_t *m, const diag_pulse_t *p)
         double g = lsq(&cand[s], p, 1500);
         if (g < f) { f = g; *m = cand[s]; }
     }
+    if (p->start && p->start->kind == m->kind) {
+        model_t t = *p->start;
+        double g = lsq(&t, p, FULL_EVALS);
+        if (g < f) { f = g; *m = t; }
+    }
     /* the global fit from several random streams: a base stuck in a local
      * minimum would hand its misfit to whichever extension escapes it */
     for (int seed = 1; p->has_cal && seed <= DIAG_BASE_RUNS; seed++) {
@@ -497,5 +510,19 @@ int diag_fit_ext(model_t *m, const model_kind_t *k, const model_t *base, const d
         f[b] = INFINITY;  /* taken */
         if (g < best) { best = g; *m = t[b]; }
     }
+    if (p->start && p->start->kind == k) {
+        model_t u = *p->start;
+        double g = lsq(&u, p, FULL_EVALS);
+        if (g < best) { best = g; *m = u; }
+    }
     return isfinite(best) ? 0 : -1;
+}
+
+int diag_start_check(const model_t *m, char *err, size_t errlen)
+{
+    const ext_t *e = ext_of(m->kind);
+    if (m->kind == model_kind("pwlpm") || (e && !e->needs_occupant)) return 0;
+    snprintf(err, errlen, "start model %s: not the pwlpm or a vehicle-channel extension of the catalogue",
+             m->kind->name);
+    return -1;
 }

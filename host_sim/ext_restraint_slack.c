@@ -6,6 +6,7 @@
 #include <string.h>
 #include "ext.h"
 #include "ext_restraint_slack.h"
+#include "butter.h"
 #include "j211.h"
 #include "opt.h"
 
@@ -99,7 +100,18 @@ int diag_occ_add(diag_pulse_t *p, const record_t *r, double occupant_kg, char *e
     if (i0) mean /= (double)i0;
     p->occ_sigma_pre_g = i0 >= 20 ? diag_std(r->ch[REC_AX], i0) * sqrt(p->neff_ratio) : 0;
     for (size_t i = 0; i < p->n; i++) y[i] = y[i0 + i] - mean;
+    /* the load the belt puts on the body (diag_simulate): the occupant's
+     * motion, 6-14 Hz belts, without its sensor's structural ringing, which
+     * the body does not feel as a force */
+    double *lo = malloc(p->n * sizeof *lo);
+    if (!lo || butter_phaseless(lo, y, p->n, 1 / p->dt_s, DIAG_SPLIT_HZ)) {
+        free(y);
+        free(lo);
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
     p->occ_a_g = y;
+    p->occ_low_g = lo;
     p->occ_kg = occupant_kg;
     return 0;
 }

@@ -37,6 +37,13 @@ run 68 && pass || flunk "diagnose case 68: $(cat "$tmp/e68")"
 grep -q '"finding": "restraint_slack"' "$tmp/j68" && flunk "control 68: restraint_slack found" || pass
 grep -q '"occupant_channel": true' "$tmp/j68" && pass || flunk "control 68: occupant channel not used"
 
+# control 69 (62 kg on a 1611 kg car, in contact through the whole record):
+# the belt pulls the body forward by 0.15-0.77 g, which a crush law cannot
+# hold; before the vehicle models carried the occupant's measured load it
+# was taken for a zero shift (+0.07 g, delta BIC -6.1). The truth has none
+run 69 && pass || flunk "diagnose case 69: $(cat "$tmp/e69")"
+grep -q '"finding": "none"' "$tmp/j69" && pass || flunk "control 69: $(grep '"finding"' "$tmp/j69")"
+
 # without --occupant the extension is not offered
 m=$(val mass_kg "$tmp/c66.csv.truth"); v=$(val v0_kmh "$tmp/c66.csv.truth")
 $bin diagnose "$tmp/c66.csv" --mass "$m" --v0 "$v" --json >"$tmp/jn" 2>/dev/null

@@ -13,9 +13,19 @@ out=$($bin diagnose "$tmp/bad.csv" --mass 1500 --v0 50 2>"$tmp/err"); rc=$?
 [ $rc -ne 0 ] && [ -z "$out" ] && grep -q "bad.csv:3" "$tmp/err" && pass || flunk "bad line: rc $rc $(cat "$tmp/err")"
 expect_status 2 $bin diagnose
 expect_status 2 $bin diagnose x.csv --mass -3
+# a bad start model: its file and line named, nothing on stdout, exit 1; a
+# kind the vehicle channel's fits cannot start from is refused by name
+build/crashsynth 35 "$tmp/c35.csv" >/dev/null
+printf 'model = pwlpm\nmass_kg = 1500\nk1 = soft\n' > "$tmp/bad.model"
+out=$($bin diagnose "$tmp/c35.csv" --mass 2001.2 --v0 63.2 --start "$tmp/bad.model" 2>"$tmp/err"); rc=$?
+[ $rc -eq 1 ] && [ -z "$out" ] && grep -q "bad.model:3" "$tmp/err" && pass || flunk "bad start model: rc $rc $(cat "$tmp/err")"
+printf 'model = restraint_slack\n' > "$tmp/occ.model"
+sed -n '3,18p' "$tmp/c35.csv.model" >> "$tmp/occ.model"
+printf 'occupant_kg = 78\nrestraint_frequency_hz = 10\nrestraint_zeta = 0.2\nslack_m = 0.02\n' >> "$tmp/occ.model"
+out=$($bin diagnose "$tmp/c35.csv" --mass 2001.2 --v0 63.2 --start "$tmp/occ.model" 2>"$tmp/err"); rc=$?
+[ $rc -eq 1 ] && [ -z "$out" ] && grep -q "restraint_slack" "$tmp/err" && pass || flunk "occupant start model: rc $rc $(cat "$tmp/err")"
 
 # a synthetic clear sensor offset (case 35): JSON keys, the finding, outputs
-build/crashsynth 35 "$tmp/c35.csv" >/dev/null
 $bin diagnose "$tmp/c35.csv" --mass 2001.2 --v0 63.2 --json --out "$tmp/out" --report "$tmp/rep" >"$tmp/j" 2>"$tmp/err"
 rc=$?; [ $rc -eq 0 ] && pass || flunk "diagnose case 35: rc $rc $(cat "$tmp/err")"
 for k in finding complete explanation mismatch candidates params fit_before fit_after rmse_accel_g rmse_vel_kmh \

@@ -182,6 +182,43 @@ int main(void)
                 CHECK(diag_simulate(&m, &p, &s) == 0, "simulate against the mounted record");
                 CHECK_NEAR(s.mount_c, want[k], 1e-3 * 4e-7, "mount coefficient (s^2)");
             }
+            p.mount = 0;
+            /* the occupant's load: the same spring car with an 80 kg
+               occupant on a 10 Hz belt, integrated as two masses by the core
+               (the belt's force every sub-step), against the one-mass model
+               carrying the occupant's acceleration as a measured load
+               sample by sample (diag_simulate, p.occ_load) */
+            model_sys_t sys;
+            char err[64];
+            CHECK(model_build(&m, &sys, err, sizeof err) == 0, "build the spring car");
+            double mo = 80, kb = mo * pow(2 * M_PI * 10, 2);
+            sys.lpm.n_mass = 2;
+            sys.lpm.mass_kg[0] = (cs_real)(1500 - mo);
+            sys.lpm.mass_kg[1] = (cs_real)mo;
+            model_kelvin_elem(&sys.lpm.elem[1], 1, 0, kb, 2 * 0.2 * sqrt(kb * mo), LPM_COMPRESSIVE);
+            sys.lpm.n_elem = 2;
+            static double occ[NS], veh[NS];
+            lpm_state_t st;
+            cs_real vv[LPM_MAX_MASS] = {15, 15};
+            lpm_init(&st, &sys.lpm, vv);
+            for (int i = 0; i < NS; i++) {
+                veh[i] = st.acc[0] / CS_G;
+                occ[i] = st.acc[1] / CS_G;
+                lpm_step(&st, &sys.lpm, (cs_real)p.dt_s, 4);
+            }
+            CHECK(j211_filter(veh, veh, NS, 1 / p.dt_s, DIAG_CFC, J211_SAE) == 0, "filter the two-mass car");
+            p.occ_low_g = occ;
+            p.occ_kg = mo;
+            p.occ_load = 1;
+            CHECK(diag_simulate(&m, &p, &s) == 0, "simulate the loaded car");
+            double e = 0, e0 = 0;
+            for (int i = 100; i < 1500; i++) { /* past the filters' different starts */
+                e = fmax(e, fabs(s.a_g[i] - veh[i]));
+                e0 = fmax(e0, fabs(clean[i] - veh[i]));
+            }
+            CHECK(e < 0.005 && e0 > 0.1, "loaded one-mass car = two-mass car: %.4f g (unloaded %.3f g)", e, e0);
+            p.occ_load = 0;
+            p.occ_low_g = NULL;
             memset(a0, 0, sizeof a0);
             diag_sim_free(&s);
         }

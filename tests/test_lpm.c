@@ -235,6 +235,43 @@ static void test_poly(void)
     CHECK_REL(r.v_sep, -v0, 2e-3, "cubic spring: elastic rebound");
 }
 
+/* A known external load (lpm_set_load): a step F on a mass at rest on a
+ * linear spring to ground, x = F/k (1 - cos wt); then a half-sine load
+ * F0 sin(pi t/T) on a free mass, set sample by sample, gives it the
+ * impulse 2 F0 T / pi; and acc[] after lpm_set_load equals lpm_eval's. */
+static void test_load(void)
+{
+    double m = 100, k = 4e5, f = 2000, w = sqrt(k / m), dt = 1e-5;
+    lpm_model_t md = kelvin(m, k, 0, 0);
+    lpm_state_t s;
+    cs_real v0[LPM_MAX_MASS] = {0};
+    lpm_init(&s, &md, v0);
+    CHECK_NEAR(s.load_n[0], 0, 0, "load: 0 from lpm_init");
+    lpm_set_load(&s, &md, 0, (cs_real)f);
+    double acc = s.acc[0];
+    lpm_eval(&s, &md);
+    CHECK_NEAR(acc, s.acc[0], 1e-12, "load: lpm_set_load updates acc as lpm_eval does");
+    CHECK_NEAR(acc, f / m, 1e-12, "load: acc = F/m at rest");
+    double err = 0;
+    for (long n = 1; n * dt <= 0.05; n++) {
+        lpm_step(&s, &md, dt, 1);
+        err = fmax(err, fabs(s.x[0] - f / k * (1 - cos(w * n * dt))));
+    }
+    CHECK(err < 1e-3 * f / k, "load: step on a spring follows F/k (1 - cos wt)");
+
+    lpm_model_t fr = {0};
+    fr.n_mass = 1;
+    fr.mass_kg[0] = m;
+    double f0 = 5000, tl = 0.02;
+    cs_real v1[LPM_MAX_MASS] = {10};
+    lpm_init(&s, &fr, v1);
+    for (long n = 0; n * dt < tl; n++) {
+        lpm_set_load(&s, &fr, 0, (cs_real)(f0 * sin(M_PI * (n + 0.5) * dt / tl)));
+        lpm_step(&s, &fr, dt, 1);
+    }
+    CHECK_NEAR(s.v[0], 10 + 2 * f0 * tl / M_PI / m, 1e-4, "load: half-sine impulse 2 F0 T / pi");
+}
+
 int main(void)
 {
     test_pwl();
@@ -246,5 +283,6 @@ int main(void)
     test_friction();
     test_two_mass();
     test_poly();
+    test_load();
     return check_done("test_lpm");
 }

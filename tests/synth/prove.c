@@ -14,7 +14,8 @@
  * region, parameter recovery errors, the fit improvement of every finding,
  * false alarms on controls. Detectability in principle is judged by the
  * refit of the TRUE augmented structure: its delta BIC from the candidates
- * list (below -6 = detectable). Occupant cases (synth.h) pass their second
+ * list of a second diagnosis given the truth as one more start (--start
+ * FILE.model; below -6 = detectable). Occupant cases (synth.h) pass their second
  * channel (--occupant); a restraint_slack case is scored on the occupant
  * channel: its strength (share of the occupant pulse peak), its mismatch
  * windows and RMSE (mismatch_occupant, fit_occupant).
@@ -72,8 +73,11 @@ static int finding_index(const char *f)
 
 static unsigned long seed_base;
 
-/* Write case idx of the run and start its diagnosis. */
-static int launch(const char *crashsim, const char *dir, int idx, syn_case_t *c, FILE **f)
+/* Write case idx of the run and start its diagnosis (*f); for a
+ * vehicle-channel effect also the oracle's (*g, else NULL): the same
+ * diagnosis with the truth as one more start (--start FILE.model), whose
+ * true-structure candidate judges detectability in principle. */
+static int launch(const char *crashsim, const char *dir, int idx, syn_case_t *c, FILE **f, FILE **g)
 {
     char path[1024], cmd[2300];
     syn_case_make_seeded(c, idx, seed_base);
@@ -84,6 +88,12 @@ static int launch(const char *crashsim, const char *dir, int idx, syn_case_t *c,
     if (c->truth.occupant) /* restraint_slack cases and occupant controls: both channels */
         snprintf(cmd + o, sizeof cmd - (size_t)o, " --occupant %s.occ.csv --occupant-kg %.3f", path, c->truth.occ_kg);
     *f = popen(cmd, "r");
+    *g = NULL;
+    if (*f && c->truth.effect != SYN_NONE && c->truth.effect != SYN_SLACK) {
+        snprintf(cmd + o, sizeof cmd - (size_t)o, " --start %s.model", path);
+        *g = popen(cmd, "r");
+        if (!*g) return -1;
+    }
     return *f ? 0 : -1;
 }
 
@@ -126,19 +136,24 @@ int main(int argc, char **argv)
            "dBICtrue", "win", "rmse a (g)", "parameter errors");
     /* `jobs` diagnoses at a time; results are read in case order */
     static syn_case_t cs[MAX_CASES];
-    static FILE *fs[MAX_CASES];
+    static FILE *fs[MAX_CASES], *gs[MAX_CASES];
     int launched = 0;
     for (; launched < ncase && launched < jobs; launched++)
-        if (launch(crashsim, dir, list[launched], &cs[launched], &fs[launched])) return 2;
+        if (launch(crashsim, dir, list[launched], &cs[launched], &fs[launched], &gs[launched])) return 2;
     for (int ci = 0; ci < ncase; ci++) {
         syn_case_t c = cs[ci];
         FILE *f = fs[ci];
         int idx = c.index;
-        char *js = f ? slurp(f) : NULL;
-        int rc = f ? pclose(f) : -1;
-        if (launched < ncase && launch(crashsim, dir, list[launched], &cs[launched], &fs[launched])) return 2;
+        char *js = f ? slurp(f) : NULL, *jo = gs[ci] ? slurp(gs[ci]) : NULL;
+        int rc = f ? pclose(f) : -1, rco = gs[ci] ? pclose(gs[ci]) : 0;
+        if (launched < ncase && launch(crashsim, dir, list[launched], &cs[launched], &fs[launched], &gs[launched]))
+            return 2;
         launched++;
-        if (!js || rc != 0) { fprintf(stderr, "prove: case %d: diagnose failed (%d)\n", idx, rc); free(js); return 2; }
+        if (!js || rc != 0 || (gs[ci] && (!jo || rco != 0))) {
+            fprintf(stderr, "prove: case %d: diagnose failed (%d, oracle %d)\n", idx, rc, rco);
+            free(js); free(jo);
+            return 2;
+        }
 
         char fnd[64];
         str_after(js, "finding", fnd, sizeof fnd);
@@ -146,11 +161,12 @@ int main(int argc, char **argv)
         const char *cpl = key_at(js, "complete");
         int complete = cpl && strncmp(cpl, " true", 5) == 0;
         conf[te][fi]++;
-        /* the true structure's refit, from the candidates list */
+        /* the true structure's refit, from the oracle's candidates list (the
+         * slack's from its own run: the two-channel fit takes no start) */
         double dtrue = NAN;
         char pat[96];
         snprintf(pat, sizeof pat, "\"effect\": \"%s\"", syn_effect_id(te));
-        const char *tc = te ? strstr(js, pat) : NULL;
+        const char *tc = te ? strstr(jo ? jo : js, pat) : NULL;
         if (tc) dtrue = num_after(tc, "delta_ic");
         /* windows */
         int wn = 0, won = 0;
@@ -207,6 +223,7 @@ int main(int argc, char **argv)
                100 * c.strength, fnd, complete ? "yes" : "no", dtrue, won, wn, rms, perr);
         fflush(stdout);
         free(js);
+        free(jo);
     }
 
     printf("\nconfusion matrix (rows truth, columns finding)\n%-23s", "");

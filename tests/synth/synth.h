@@ -100,8 +100,9 @@ int syn_case_record(const syn_case_t *c, double **accel_g, size_t *n);
 /* The occupant's recording, like syn_case_record (occupant cases only). */
 int syn_case_record_occupant(const syn_case_t *c, double **accel_g, size_t *n);
 
-/* Write FILE (time_s,accel_g) and FILE.truth, and for occupant cases
- * FILE.occ.csv; returns 0 or -1. */
+/* Write FILE (time_s,accel_g) and FILE.truth, for occupant cases
+ * FILE.occ.csv, and for a vehicle-channel effect FILE.model (the truth as a
+ * crashsim model file); returns 0 or -1. */
 int syn_case_write(const syn_case_t *c, const char *path);
 
 #endif

@@ -322,6 +322,31 @@ static int write_csv(const syn_case_t *c, const char *path, int occ)
     return fclose(f) ? -1 : 0;
 }
 
+/* PATH.model: the truth as a crashsim model file of the effect's kind (the
+ * pwlpm's keys, then the extension's), for `diagnose --start`: the refit of
+ * the true structure from the true values, which judges detectability in
+ * principle. The text format is the product's (README); nothing of its code
+ * is used. */
+static int write_model(const syn_case_t *c, const char *path)
+{
+    const syn_truth_t *t = &c->truth;
+    char tp[1024];
+    snprintf(tp, sizeof tp, "%s.model", path);
+    FILE *f = fopen(tp, "w");
+    if (!f) return -1;
+    fprintf(f, "# the truth of crashsynth case %d (seed %lu)\nmodel = %s\nmass_kg = %.17g\nv0_kmh = %.17g\n",
+            c->index, c->seed, syn_effect_id(t->effect), t->mass_kg, t->v0_ms * 3.6);
+    for (int i = 0; i < 4; i++) fprintf(f, "k%d = %.17g\n", i + 1, t->kval[i]);
+    fprintf(f, "x1_m = %.17g\nx2_m = %.17g\ncm_m = %.17g\n", t->kx[1], t->kx[2], t->kx[3]);
+    for (int i = 0; i < 4; i++) fprintf(f, "c%d = %.17g\n", i + 1, t->cval[i]);
+    fprintf(f, "v1_ms = %.17g\nv2_ms = %.17g\nvcal_kmh = %.17g\nextrapolate = 0\n", t->cx[1], t->cx[2],
+            t->cx[3] * 3.6);
+    /* the hysteresis's permanent crush follows from the ratio in the model */
+    int np = t->effect == SYN_HYSTERESIS ? 1 : syn_n_params(t->effect);
+    for (int i = 0; i < np; i++) fprintf(f, "%s = %.17g\n", syn_param_name(t->effect, i), t->p[i]);
+    return fclose(f) ? -1 : 0;
+}
+
 int syn_case_write(const syn_case_t *c, const char *path)
 {
     char tp[1024];
@@ -347,5 +372,6 @@ int syn_case_write(const syn_case_t *c, const char *path)
         fprintf(f, "occupant_kg = %.3f\nrestraint_frequency_hz = %.4f\nrestraint_zeta = %.4f\nslack_m = %.6g\n"
                 "occ_peak_g = %.4f\n", t->occ_kg, t->occ_hz, t->occ_zeta, t->effect == SYN_SLACK ? t->p[0] : 0.0,
                 c->occ_peak_g);
-    return fclose(f) ? -1 : 0;
+    if (fclose(f)) return -1;
+    return t->effect == SYN_NONE || t->effect == SYN_SLACK ? 0 : write_model(c, path);
 }

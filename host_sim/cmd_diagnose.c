@@ -113,6 +113,7 @@ static void print_json(const diag_result_t *r)
         printf(", \"rmse_after_g\": "); json_num(r->occ->rmse_after_g);
         printf(", \"slack_taken_up_s\": "); json_num(r->occ->t_taken_s);
         printf(", \"share_of_ic_drop\": "); json_num(r->occ->share_occupant);
+        printf(", \"vehicle_models_carry_load_kg\": "); json_num(r->occ_load_kg);
         printf("},\n  \"mismatch_occupant\": [");
         for (int i = 0; i < r->occ->n_win; i++)
             printf("%s{\"t_start_s\": %.5f, \"t_end_s\": %.5f, \"phase\": \"%s\"}", i ? ", " : "",
@@ -137,6 +138,8 @@ static void print_text(const diag_result_t *r)
     double c = r->sim_base.mount_c;
     if (c > 0) /* a unit mount of this quasi-static response resonates at 1 / (2 pi sqrt c) */
         printf("sensor mount: a - c a'' with c = %.3g s^2 (a unit mount at %.0f Hz)\n", c, 1 / (2 * M_PI * sqrt(c)));
+    if (r->occ_load_kg > 0)
+        printf("occupant: the vehicle's models carry its measured belt load (%.1f kg on the body)\n", r->occ_load_kg);
     for (int i = 0; i < r->n_win; i++)
         printf("mismatch %.1f-%.1f ms  %-22s %s\n", 1e3 * r->win[i].t_start_s, 1e3 * r->win[i].t_end_s,
                diag_phase_name(r->win[i].phase), diag_quantity_name(r->win[i].quantity));
@@ -161,10 +164,13 @@ static int write_models(const char *dir, const diag_result_t *r, char *err, size
     char path[1024], note[1200];
     if (make_dir(dir)) { snprintf(err, errlen, "%s: cannot create directory", dir); return -1; }
     snprintf(path, sizeof path, "%s/base.model", dir);
-    if (model_file_write(path, &r->base, "crashsim diagnose: base model (pwlpm) fitted to the record", err, errlen))
-        return -1;
+    snprintf(note, sizeof note, "crashsim diagnose: base model (pwlpm) fitted to the record%s",
+             r->occ_load_kg > 0 ? "\nwith the occupant's measured belt load on the body (not in this file)" : "");
+    if (model_file_write(path, &r->base, note, err, errlen)) return -1;
     snprintf(path, sizeof path, "%s/augmented.model", dir);
-    snprintf(note, sizeof note, "crashsim diagnose: finding %s\n%s", r->finding, r->explanation);
+    snprintf(note, sizeof note, "crashsim diagnose: finding %s\n%s%s", r->finding, r->explanation,
+             r->occ_load_kg > 0 && r->augmented.kind != r->base.kind && strcmp(r->finding, "restraint_slack")
+                 ? "\nwith the occupant's measured belt load on the body (not in this file)" : "");
     return model_file_write(path, &r->augmented, note, err, errlen);
 }
 

@@ -256,6 +256,7 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
     model_t occ_start = r->base;
     if (p->occ_a_g) diag_polish(&occ_start, &po);
     pm.occ_load = p->occ_a_g != NULL;
+    r->occ_load_kg = p->occ_load ? p->occ_kg : 0;
     diag_polish(&r->base, p);
     if (p->occ_load) {
         /* the load shifts the crush law the unloaded fit found: the base is

@@ -43,6 +43,9 @@ grep -q '"occupant_channel": true' "$tmp/j68" && pass || flunk "control 68: occu
 # was taken for a zero shift (+0.07 g, delta BIC -6.1). The truth has none
 run 69 && pass || flunk "diagnose case 69: $(cat "$tmp/e69")"
 grep -q '"finding": "none"' "$tmp/j69" && pass || flunk "control 69: $(grep '"finding"' "$tmp/j69")"
+got=$(sed -n 's/.*"vehicle_models_carry_load_kg": \([0-9.e-]*\).*/\1/p' "$tmp/j69")
+awk -v g="$got" -v w="$(val occupant_kg "$tmp/c69.csv.truth")" 'BEGIN { exit !(g != "" && g - w < 1e-3 && w - g < 1e-3) }' \
+    && pass || flunk "control 69: the load carried is $got kg, the occupant $(val occupant_kg "$tmp/c69.csv.truth") kg"
 
 # without --occupant the extension is not offered
 m=$(val mass_kg "$tmp/c66.csv.truth"); v=$(val v0_kmh "$tmp/c66.csv.truth")

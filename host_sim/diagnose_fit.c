@@ -483,7 +483,8 @@ int diag_fit_ext(model_t *m, const model_kind_t *k, const model_t *base, const d
     if (diag_sim_alloc(&s, p->n)) { diag_sim_free(&s); return -1; }
     double dmax = diag_simulate(base, p, &s) ? base->p[8] : s.dmax_m;
     diag_sim_free(&s);
-    int ns = e->start(0, p->mass_kg, dmax, (double[DIAG_MAX_EXT_P]){0});
+    int ng = e->start(0, p->mass_kg, dmax, (double[DIAG_MAX_EXT_P]){0});
+    int ns = e->adapt ? 2 * ng : ng; /* ext.h: each start as is and bent back */
     if (ns > EXT_MAX_START) ns = EXT_MAX_START;
     /* on a large grid every start a short way, then the best few to
      * convergence: most starts settle early in a poor basin, and the good
@@ -497,7 +498,8 @@ int diag_fit_ext(model_t *m, const model_kind_t *k, const model_t *base, const d
         memset(&t[i], 0, sizeof t[i]);
         t[i].kind = k;
         for (int j = 0; j < EXT_N_BASE; j++) t[i].p[j] = base->p[j];
-        e->start(i, p->mass_kg, dmax, t[i].p + EXT_N_BASE);
+        e->start(i % ng, p->mass_kg, dmax, t[i].p + EXT_N_BASE);
+        if (i >= ng) e->adapt(t[i].p);
         f[i] = lsq(&t[i], p, screen ? SCREEN_EVALS : FULL_EVALS);
     }
     double best = INFINITY;

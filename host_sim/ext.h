@@ -40,6 +40,12 @@ typedef struct {
      * positions x of the built system; NULL when it has none. */
     int (*event)(const model_sys_t *sys, const double *x);
     int needs_occupant;
+    /* Optional: bend the base fit's crush law in start p (the whole
+     * parameter vector: base fit, then a start's extension values) back to
+     * what it would be with the extension's physics present, where the base
+     * fit had bent it to imitate that physics. With it, every start is tried
+     * twice, as is and bent back; NULL when the base's crush law serves. */
+    void (*adapt)(double *p);
 } ext_t;
 
 /* The catalogue in a fixed order; NULL past the end. */

@@ -39,4 +39,22 @@ static int start(int i, double mass_kg, double dmax_m, double *ext)
     return ext_grid_start(i, share, 3, f, 3, mass_kg, ext);
 }
 
-const ext_t ext_barrier_compliance = {&model_barrier_compliance, EXT_CONTACT, start, NULL, 0};
+/* The face's support in series with the crush: the rigid-barrier fit holds
+ * the pair's secant stiffness k_eff = k kb / (k + kb) over the car's travel,
+ * so the crush's own is k = k_eff kb / (kb - k_eff), reached at the crush
+ * d = x k_eff / k of the car's travel x (quasi-static: the face's mass is
+ * felt only near its support's frequency). A support too soft for the fit's
+ * stiffness (k_eff near kb) caps k at 4 k_eff. */
+static void adapt(double *p)
+{
+    double kb = p[EXT_N_BASE] * pow(2 * M_PI * p[EXT_N_BASE + 1], 2), s[4];
+    for (int j = 0; j < 4; j++) {
+        double ke = p[2 + j], k = ke < 0.75 * kb ? ke * kb / (kb - ke) : 4 * ke;
+        s[j] = ke / k;
+        p[2 + j] = k;
+    }
+    double x1 = p[6] * s[1], x2 = p[7] * s[2];
+    if (x1 < x2) { p[6] = x1; p[7] = x2; }
+}
+
+const ext_t ext_barrier_compliance = {&model_barrier_compliance, EXT_CONTACT, start, NULL, 0, adapt};

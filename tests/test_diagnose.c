@@ -131,6 +131,30 @@ int main(void)
                       k->params[j].flags == model_pwlpm.params[j].flags,
                   "%s: parameter %d matches pwlpm's %s", k->name, j, model_pwlpm.params[j].name);
     }
+    /* the barrier's bent-back starts (ext.h adapt): the face's support kb in
+     * series with the crush k must give back the rigid-barrier fit's secant
+     * stiffness, 1 / (1/k + 1/kb) = k_eff, and the knots move to the crush
+     * d = x k_eff / k; a support too soft for the fit (k_eff >= 0.75 kb)
+     * caps k at 4 k_eff */
+    for (int i = 0; ext_at(i); i++) {
+        const ext_t *e = ext_at(i);
+        if (strcmp(e->kind->name, "barrier_compliance")) continue;
+        CHECK(e->adapt != NULL, "barrier_compliance has bent-back starts");
+        if (!e->adapt) break;
+        double q[EXT_N_BASE + 2] = {0}, ke[4] = {2e5, 4e5, 3e5, 9e5};
+        q[EXT_N_BASE] = 800;
+        q[EXT_N_BASE + 1] = 20;
+        double kb = 800 * pow(2 * M_PI * 20, 2); /* 1.26e7 N/m */
+        ke[3] = 0.8 * kb;
+        for (int j = 0; j < 4; j++) q[2 + j] = ke[j];
+        q[6] = 0.2; q[7] = 0.45;
+        e->adapt(q);
+        for (int j = 0; j < 3; j++)
+            CHECK_REL(1 / (1 / q[2 + j] + 1 / kb), ke[j], 1e-12, "series pair gives k_eff back");
+        CHECK_REL(q[5], 4 * ke[3], 1e-12, "too soft a support: k capped at 4 k_eff");
+        CHECK_REL(q[6], 0.2 * ke[1] / q[3], 1e-12, "x1 moves to the crush");
+        CHECK_REL(q[7], 0.45 * ke[2] / q[4], 1e-12, "x2 moves to the crush");
+    }
     /* extensions against closed forms, through the diagnosis's own
      * simulation (firmware integrator + CFC 60): a vehicle whose crush law is
      * negligible (k, c at their floors) on a 0.2 s grid at 10 kHz */

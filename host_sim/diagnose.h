@@ -6,7 +6,9 @@
  *   2. fit the base model (pwlpm: one mass into a rigid barrier) and every
  *      extension; then every model carries the sensor mount's term
  *      (diag_simulate: a - c a'', c solved in closed form, at most a unit
- *      mount at DIAG_RING_HZ) and is polished with it;
+ *      mount at DIAG_RING_HZ) and is polished with it; with an occupant
+ *      channel the vehicle's models also carry its measured belt load from
+ *      there on, and the base is fitted afresh with it;
  *   3. estimate the noise: the filtered pre-impact segment and the residual
  *      above DIAG_SPLIT_HZ (what no lumped model of a crash pulse resolves);
  *      N_eff = N * sum(h^2) / (sum h)^2 for the filter's impulse response h

@@ -390,6 +390,16 @@ static double eq_error(const diag_pulse_t *p, const double *xk, const double *vk
     return q;
 }
 
+/* The caller's start (diag_pulse_t.start) when it is of kind k: polished,
+ * and kept in *m when its sum of squares beats *best. */
+static void try_start(model_t *m, const model_kind_t *k, const diag_pulse_t *p, double *best)
+{
+    if (!p->start || p->start->kind != k) return;
+    model_t t = *p->start;
+    double g = lsq(&t, p, FULL_EVALS);
+    if (g < *best) { *best = g; *m = t; }
+}
+
 int diag_fit_base(model_t *m, const diag_pulse_t *p)
 {
     memset(m, 0, sizeof *m);
@@ -439,11 +449,7 @@ int diag_fit_base(model_t *m, const diag_pulse_t *p)
         double g = lsq(&cand[s], p, 1500);
         if (g < f) { f = g; *m = cand[s]; }
     }
-    if (p->start && p->start->kind == m->kind) {
-        model_t t = *p->start;
-        double g = lsq(&t, p, FULL_EVALS);
-        if (g < f) { f = g; *m = t; }
-    }
+    try_start(m, m->kind, p, &f);
     /* the global fit from several random streams: a base stuck in a local
      * minimum would hand its misfit to whichever extension escapes it */
     for (int seed = 1; p->has_cal && seed <= DIAG_BASE_RUNS; seed++) {
@@ -512,11 +518,7 @@ int diag_fit_ext(model_t *m, const model_kind_t *k, const model_t *base, const d
         f[b] = INFINITY;  /* taken */
         if (g < best) { best = g; *m = t[b]; }
     }
-    if (p->start && p->start->kind == k) {
-        model_t u = *p->start;
-        double g = lsq(&u, p, FULL_EVALS);
-        if (g < best) { best = g; *m = u; }
-    }
+    try_start(m, k, p, &best);
     return isfinite(best) ? 0 : -1;
 }
 

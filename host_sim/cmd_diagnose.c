@@ -139,7 +139,7 @@ static void print_text(const diag_result_t *r)
     if (c > 0) /* a unit mount of this quasi-static response resonates at 1 / (2 pi sqrt c) */
         printf("sensor mount: a - c a'' with c = %.3g s^2 (a unit mount at %.0f Hz)\n", c, 1 / (2 * M_PI * sqrt(c)));
     if (r->occ_load_kg > 0)
-        printf("occupant: the vehicle's models carry its measured belt load (%.1f kg on the body)\n", r->occ_load_kg);
+        printf("occupant: %s (%.1f kg on the body)\n", DIAG_LOAD_NOTE, r->occ_load_kg);
     for (int i = 0; i < r->n_win; i++)
         printf("mismatch %.1f-%.1f ms  %-22s %s\n", 1e3 * r->win[i].t_start_s, 1e3 * r->win[i].t_end_s,
                diag_phase_name(r->win[i].phase), diag_quantity_name(r->win[i].quantity));
@@ -164,13 +164,14 @@ static int write_models(const char *dir, const diag_result_t *r, char *err, size
     char path[1024], note[1200];
     if (make_dir(dir)) { snprintf(err, errlen, "%s: cannot create directory", dir); return -1; }
     snprintf(path, sizeof path, "%s/base.model", dir);
-    snprintf(note, sizeof note, "crashsim diagnose: base model (pwlpm) fitted to the record%s",
-             r->occ_load_kg > 0 ? "\nwith the occupant's measured belt load on the body (not in this file)" : "");
+    /* the restraint_slack model holds the occupant itself; every other one
+     * was fitted with its load, which a model file does not carry */
+    const char *load = r->occ_load_kg > 0 ? "\n" DIAG_LOAD_NOTE " (not in this file)" : "";
+    snprintf(note, sizeof note, "crashsim diagnose: base model (pwlpm) fitted to the record%s", load);
     if (model_file_write(path, &r->base, note, err, errlen)) return -1;
     snprintf(path, sizeof path, "%s/augmented.model", dir);
     snprintf(note, sizeof note, "crashsim diagnose: finding %s\n%s%s", r->finding, r->explanation,
-             r->occ_load_kg > 0 && r->augmented.kind != r->base.kind && strcmp(r->finding, "restraint_slack")
-                 ? "\nwith the occupant's measured belt load on the body (not in this file)" : "");
+             strcmp(r->finding, "restraint_slack") ? load : "");
     return model_file_write(path, &r->augmented, note, err, errlen);
 }
 

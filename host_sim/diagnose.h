@@ -280,6 +280,7 @@ typedef struct {
     diag_sim_t sim_base, sim_aug;      /* kept for the report */
     struct diag_occ *occ;              /* restraint_slack hook: two-channel fits, NULL without --occupant */
     double occ_load_kg;                /* the occupant mass whose measured load the vehicle's models carry, 0 if none */
+#define DIAG_LOAD_NOTE "the vehicle's models carry the occupant's measured belt load" /* the outputs' words for it */
 } diag_result_t;
 
 /* Diagnose pulse p. Returns 0, or -1 when even the base fit fails. */

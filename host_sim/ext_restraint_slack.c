@@ -107,7 +107,7 @@ int diag_occ_add(diag_pulse_t *p, const record_t *r, double occupant_kg, char *e
     if (!lo || butter_phaseless(lo, y, p->n, 1 / p->dt_s, DIAG_SPLIT_HZ)) {
         free(y);
         free(lo);
-        snprintf(err, errlen, "out of memory");
+        snprintf(err, errlen, "%s: cannot low-pass the occupant channel at %.0f Hz", r->name, DIAG_SPLIT_HZ);
         return -1;
     }
     p->occ_a_g = y;

@@ -161,8 +161,7 @@ int svg_report(const char *dir, const char *source, const diag_pulse_t *p, const
     fprintf(f, "</table>\n<p>noise %.3f g, N_eff %.0f; sensor mount term c = %.3g s^2 (every model reads a - c a'')</p>\n",
             r->sigma_g, r->n_eff, r->sim_base.mount_c);
     if (r->occ_load_kg > 0)
-        fprintf(f, "<p>occupant: the vehicle's models carry its measured belt load (%.1f kg on the body)</p>\n",
-                r->occ_load_kg);
+        fprintf(f, "<p>occupant: %s (%.1f kg on the body)</p>\n", DIAG_LOAD_NOTE, r->occ_load_kg);
     fprintf(f, "<img src=\"accel.svg\"><br><img src=\"residual.svg\"><br><img src=\"velocity.svg\">\n</body></html>\n");
     rc = close_tmp(f, tmp, path);
 done:

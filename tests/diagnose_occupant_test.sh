@@ -41,11 +41,15 @@ grep -q '"occupant_channel": true' "$tmp/j68" && pass || flunk "control 68: occu
 # the belt pulls the body forward by 0.15-0.77 g, which a crush law cannot
 # hold; before the vehicle models carried the occupant's measured load it
 # was taken for a zero shift (+0.07 g, delta BIC -6.1). The truth has none
-run 69 && pass || flunk "diagnose case 69: $(cat "$tmp/e69")"
+run 69 --out "$tmp/o69" --report "$tmp/r69" && pass || flunk "diagnose case 69: $(cat "$tmp/e69")"
 grep -q '"finding": "none"' "$tmp/j69" && pass || flunk "control 69: $(grep '"finding"' "$tmp/j69")"
 got=$(sed -n 's/.*"vehicle_models_carry_load_kg": \([0-9.e-]*\).*/\1/p' "$tmp/j69")
 awk -v g="$got" -v w="$(val occupant_kg "$tmp/c69.csv.truth")" 'BEGIN { exit !(g != "" && g - w < 1e-3 && w - g < 1e-3) }' \
     && pass || flunk "control 69: the load carried is $got kg, the occupant $(val occupant_kg "$tmp/c69.csv.truth") kg"
+# the outputs say so: both model files (which cannot hold the load) and the report
+for f in o69/base.model o69/augmented.model r69/index.html; do
+    grep -q "measured belt load" "$tmp/$f" && pass || flunk "control 69: $f does not name the occupant's load"
+done
 
 # without --occupant the extension is not offered
 m=$(val mass_kg "$tmp/c66.csv.truth"); v=$(val v0_kmh "$tmp/c66.csv.truth")

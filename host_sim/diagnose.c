@@ -80,6 +80,83 @@ static int offset_significant(const diag_cand_t *c, const double *ra2, size_t n,
     return fabs(off) / sqrt(v1 + v2) > diag_t_quantile(dof, DIAG_Z_OFFSET);
 }
 
+/* What a candidate is scored against: the base's residual ra and BIC (ic0
+ * on n_eff), the same below the ringing (ic_b0 on n_eff_band, a moving
+ * average over w_ring samples); scratch ra2 and lo of n samples and s. */
+typedef struct {
+    const double *ra;
+    double ic0, n_eff, ic_b0, n_eff_band, t_end;
+    size_t w_ring;
+    double *ra2, *lo;
+    diag_sim_t *s;
+} score_t;
+
+/* Candidate c of extension e: its fit figures, parameters and whether it
+ * counts (diagnose.h, step 5). */
+static void score(diag_cand_t *c, const ext_t *e, const diag_pulse_t *p, const score_t *k)
+{
+    size_t n = p->n;
+    diag_sim_t *s = k->s;
+    c->n_p = 0;
+    c->valid = 0;
+    c->why_not = NULL;
+    if (diag_simulate(&c->model, p, s)) { c->delta_ic = INFINITY; c->why_not = "cannot be simulated"; return; }
+    double ssr = 0, gain = 0, gain_in = 0, len_in = 0;
+    for (size_t j = 0; j < n; j++) {
+        k->ra2[j] = s->a_g[j] - p->a_g[j];
+        ssr += k->ra2[j] * k->ra2[j];
+        double g = k->ra[j] * k->ra[j] - k->ra2[j] * k->ra2[j];
+        int in = in_region(e, s, (double)j * p->dt_s, k->t_end);
+        gain += g;
+        if (in) { gain_in += g; len_in += 1; }
+    }
+    c->ssr = ssr;
+    c->rmse_g = sqrt(ssr / (double)n);
+    double ssr_b = 0;
+    diag_smooth(k->ra2, n, k->w_ring, k->lo);
+    for (size_t j = 0; j < n; j++) ssr_b += k->lo[j] * k->lo[j];
+    c->delta_ic_band = diag_ic(ssr_b, n, k->n_eff_band, diag_n_free(e->kind)) - k->ic_b0;
+    c->delta_ic = diag_ic(ssr, n, k->n_eff, diag_n_free(e->kind)) - k->ic0;
+    c->gain_in_region = gain > 0 ? gain_in / gain : 0;
+    int np = e->kind->n_params - EXT_N_BASE;
+    for (int j = 0; j < np && c->n_p < DIAG_MAX_EXT_P; j++) {
+        c->p_name[c->n_p] = e->kind->params[EXT_N_BASE + j].name;
+        c->p_val[c->n_p++] = c->model.p[EXT_N_BASE + j];
+    }
+    c->n_p += ext_derived(e, c->model.p, s->dmax_m, c->p_name + c->n_p, c->p_val + c->n_p,
+                          DIAG_MAX_EXT_P - c->n_p);
+    c->valid = 1;
+    c->t_event = s->t_event;
+    if (gain <= 0) { c->valid = 0; c->why_not = "no improvement"; }
+    else if (gain_in <= 0) { c->valid = 0; c->why_not = "no improvement where its physics acts"; }
+    else if (e->region == EXT_AFTER_SEP && len_in < (double)n && c->gain_in_region < DIAG_MIN_IN_REGION) {
+        /* an offset shows after separation, where the body is at rest; a
+         * better fit of the pulse alone is the base refit's doing */
+        c->valid = 0;
+        c->why_not = "the improvement lies outside where its physics acts";
+    }
+    else if (p->occ_a_g && e->event && isnan(s->t_event)) {
+        /* with the occupant channel given, the occupant on its belt is
+         * known physics, and an engine on mounts that never strikes is
+         * the same thing to the vehicle: a sprung mass loading the body */
+        c->valid = 0;
+        c->why_not = "a sprung mass that never strikes is the occupant's load";
+    }
+    else if (!(c->delta_ic_band < 0)) {
+        /* all its evidence lies in the structural ringing band */
+        c->valid = 0;
+        c->why_not = "no improvement below the structural ringing band";
+    } else if (pinned(&c->model, p)) {
+        /* a search range's edge is no physical value: the extension bends
+         * to its limit to imitate something else */
+        c->valid = 0;
+        c->why_not = "a parameter sits on its search bound";
+    } else if (e->region == EXT_AFTER_SEP && !offset_significant(c, k->ra2, n, p, s, k->t_end)) {
+        c->valid = 0;
+        c->why_not = "the offset is within the noise of the record's mean";
+    }
+}
+
 /* Friction and a zero shift look alike: after separation the car moves
  * backward, and friction then reads as a constant of the same sign as a
  * shift; during contact the crush law absorbs most of either. So a friction
@@ -304,65 +381,8 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
     diag_smooth(ra, n, w_ring, rb);
     for (size_t j = 0; j < n; j++) ssr_b0 += rb[j] * rb[j];
     double ic_b0 = diag_ic(ssr_b0, n, n_eff_band, k0);
-    for (int i = 0; i < r->n_cand; i++) {
-        diag_cand_t *c = &r->cand[i];
-        const ext_t *e = ce[i];
-        if (diag_simulate(&c->model, p, &s)) { c->delta_ic = INFINITY; c->why_not = "cannot be simulated"; continue; }
-        double ssr = 0, gain = 0, gain_in = 0, len_in = 0;
-        for (size_t j = 0; j < n; j++) {
-            ra2[j] = s.a_g[j] - p->a_g[j];
-            ssr += ra2[j] * ra2[j];
-            double g = ra[j] * ra[j] - ra2[j] * ra2[j];
-            int in = in_region(e, &s, (double)j * p->dt_s, t_end);
-            gain += g;
-            if (in) { gain_in += g; len_in += 1; }
-        }
-        c->ssr = ssr;
-        c->rmse_g = sqrt(ssr / (double)n);
-        double ssr_b = 0;
-        diag_smooth(ra2, n, w_ring, lo);
-        for (size_t j = 0; j < n; j++) ssr_b += lo[j] * lo[j];
-        c->delta_ic_band = diag_ic(ssr_b, n, n_eff_band, diag_n_free(e->kind)) - ic_b0;
-        c->delta_ic = diag_ic(ssr, n, r->n_eff, diag_n_free(e->kind)) - ic0;
-        c->gain_in_region = gain > 0 ? gain_in / gain : 0;
-        int np = e->kind->n_params - EXT_N_BASE;
-        for (int j = 0; j < np && c->n_p < DIAG_MAX_EXT_P; j++) {
-            c->p_name[c->n_p] = e->kind->params[EXT_N_BASE + j].name;
-            c->p_val[c->n_p++] = c->model.p[EXT_N_BASE + j];
-        }
-        c->n_p += ext_derived(e, c->model.p, s.dmax_m, c->p_name + c->n_p, c->p_val + c->n_p,
-                              DIAG_MAX_EXT_P - c->n_p);
-        c->valid = 1;
-        c->t_event = s.t_event;
-        if (gain <= 0) { c->valid = 0; c->why_not = "no improvement"; }
-        else if (gain_in <= 0) { c->valid = 0; c->why_not = "no improvement where its physics acts"; }
-        else if (e->region == EXT_AFTER_SEP && len_in < (double)n && c->gain_in_region < DIAG_MIN_IN_REGION) {
-            /* an offset shows after separation, where the body is at rest; a
-             * better fit of the pulse alone is the base refit's doing */
-            c->valid = 0;
-            c->why_not = "the improvement lies outside where its physics acts";
-        }
-        else if (p->occ_a_g && e->event && isnan(s.t_event)) {
-            /* with the occupant channel given, the occupant on its belt is
-             * known physics, and an engine on mounts that never strikes is
-             * the same thing to the vehicle: a sprung mass loading the body */
-            c->valid = 0;
-            c->why_not = "a sprung mass that never strikes is the occupant's load";
-        }
-        else if (!(c->delta_ic_band < 0)) {
-            /* all its evidence lies in the structural ringing band */
-            c->valid = 0;
-            c->why_not = "no improvement below the structural ringing band";
-        } else if (pinned(&c->model, p)) {
-            /* a search range's edge is no physical value: the extension bends
-             * to its limit to imitate something else */
-            c->valid = 0;
-            c->why_not = "a parameter sits on its search bound";
-        } else if (e->region == EXT_AFTER_SEP && !offset_significant(c, ra2, n, p, &s, t_end)) {
-            c->valid = 0;
-            c->why_not = "the offset is within the noise of the record's mean";
-        }
-    }
+    score_t sk = {ra, ic0, r->n_eff, ic_b0, n_eff_band, t_end, w_ring, ra2, lo, &s};
+    for (int i = 0; i < r->n_cand; i++) score(&r->cand[i], ce[i], p, &sk);
     confusable(r->cand, r->n_cand);
     /* restraint_slack hook (ext_restraint_slack.h): two channels, its own base */
     if (p->occ_a_g && r->n_cand < DIAG_MAX_CAND && !diag_occ_candidate(&po, &occ_start, &r->cand[r->n_cand], &r->occ)) {
@@ -373,6 +393,16 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
 
     for (int i = 0; i < r->n_cand; i++)
             if (r->cand[i].valid && r->cand[i].delta_ic < DIAG_DELTA_IC) { r->best = i; break; }
+    /* the finding's estimate: the catalogue is compared on like searches,
+     * then the named extension's own fit is searched further
+     * (diag_refine_ext) and kept when it fits better and still counts */
+    if (r->best >= 0) {
+        diag_cand_t t = r->cand[r->best];
+        if (diag_refine_ext(&t.model, p) == 1) {
+            score(&t, ext_of(t.model.kind), p, &sk);
+            if (t.valid && t.delta_ic < r->cand[r->best].delta_ic) r->cand[r->best] = t;
+        }
+    }
     compare(&r->before, p, &r->sim_base);
     r->rebound_before_kmh = rebound_kmh(r->sim_base.v_ms, n);
     if (r->best >= 0) {

@@ -37,6 +37,10 @@
  *      1% on that band's own N_eff, about 4 in 0.16 s), else `none`.
  *      (Gating the naming on the misfit test too cost detections of real
  *      effects in the proof without removing a false alarm.)
+ *   7. search the named finding's fit further where the catalogue's like
+ *      searches miss (diag_refine_ext: a barrier face that moves), and keep
+ *      it when it fits better and still passes step 5; which finding is
+ *      named does not change.
  * Pure helpers (stats, windows) are separate so they can be tested against
  * hand-derived values.
  */
@@ -228,6 +232,12 @@ int diag_fit_base(model_t *m, const diag_pulse_t *p);
 /* Fit kind k (an extension) starting from the base fit, with every free
  * parameter free, from the extension's own starting values. 0 or -1. */
 int diag_fit_ext(model_t *m, const model_kind_t *k, const model_t *base, const diag_pulse_t *p);
+
+/* The named finding's estimate searched further, for an extension whose
+ * crush pushes against a moving support (ext_t.support): from each of its
+ * starts with the crush law found afresh on that support. m is replaced
+ * when one fits better. 1 replaced, 0 not, -1 out of memory. */
+int diag_refine_ext(model_t *m, const diag_pulse_t *p);
 
 /* Refit base m starting from the base part of an extension's fit `from`
  * (a second start for the base); keeps the better. Returns its SSR. */

@@ -123,13 +123,6 @@ void diag_sim_free(diag_sim_t *s)
     s->a_g = s->v_ms = s->x_m = NULL;
 }
 
-static const ext_t *ext_of(const model_kind_t *k)
-{
-    for (int i = 0; ext_at(i); i++)
-        if (ext_at(i)->kind == k) return ext_at(i);
-    return NULL;
-}
-
 /* The sensor's mount: a sensor on a mount of resonance w reads, below its
  * ringing, a - a''/w^2 (the mount's quasi-static relative acceleration;
  * ringing transfer y'' + 2 zeta w y' + w^2 y = -a). Its coefficient
@@ -360,17 +353,26 @@ static void hats(const double *at, double u, double *w)
     w[3] = 1;
 }
 
-/* Equation error -m a = k(x) x + c(v) v over the contact, for knots xk, vk
- * (with the occupant's load, m a = (m - mo) a + mo a_occupant); returns the
- * residual norm, fills the eight knot values. */
-static double eq_error(const diag_pulse_t *p, const double *xk, const double *vk, double *kc)
+/* The crush force at sample i, from the record: -m a (with the occupant's
+ * load, -(m - mo) a - mo a_occupant). */
+static double crush_force(const diag_pulse_t *p, size_t i)
+{
+    double f = -p->mass_kg * p->a_g[i] * G0;
+    if (p->occ_load && p->occ_low_g) f += p->occ_kg * (p->a_g[i] - p->occ_low_g[i]) * G0;
+    return f;
+}
+
+/* Equation error F = k(x) x + c(v) v over the contact, for crush x, crush
+ * rate v and knots xk, vk; returns the residual norm, fills the eight knot
+ * values. */
+static double eq_error(const diag_pulse_t *p, const double *xs, const double *vs, const double *xk, const double *vk,
+                       double *kc)
 {
     double G[64] = {0}, h[8] = {0}, row[8], wk[4], wc[4], cost = 0;
     for (size_t i = 0; i < p->n; i++) {
-        double x = p->x_m[i], v = p->v_ms[i], f = -p->mass_kg * p->a_g[i] * G0;
-        if (p->occ_load && p->occ_low_g) f += p->occ_kg * (p->a_g[i] - p->occ_low_g[i]) * G0;
+        double x = xs[i], v = vs[i], f = crush_force(p, i);
         if (x <= 0 || f <= 0) continue;
-        if (v < 0 && i > 0 && p->v_ms[i - 1] < 0 && f < 0.02 * p->mass_kg * G0) break;
+        if (v < 0 && i > 0 && vs[i - 1] < 0 && f < 0.02 * p->mass_kg * G0) break;
         hats(xk, x, wk);
         hats(vk, v, wc);
         for (int j = 0; j < 4; j++) { row[j] = wk[j] * x; row[4 + j] = wc[j] * v; }
@@ -390,6 +392,69 @@ static double eq_error(const diag_pulse_t *p, const double *xk, const double *vk
     return q;
 }
 
+/* Crush laws by equation error on a knot grid, from crush xs and its rate
+ * vs: for each of the 9 stiffness-knot pairs the best of the 4 damping-knot
+ * pairs, into law[] (m's other parameters kept, cm_m set from the crush);
+ * err[] their equation errors. -1 when there is no crush. */
+static int law_grid(const diag_pulse_t *p, const double *xs, const double *vs, const model_t *m, model_t law[9],
+                    double err[9])
+{
+    static const double fx1[] = {0.15, 0.3, 0.42}, fx2[] = {0.55, 0.7, 0.85}, fv1[] = {0.2, 0.4}, fv2[] = {0.6, 0.85};
+    double cm = 0, v0 = p->v0_ms;
+    for (size_t i = 0; i < p->n; i++) cm = fmax(cm, xs[i]);
+    if (!(cm > 0.01)) return -1;
+    cm *= 1.02;
+    for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++) {
+            err[3 * a + b] = INFINITY;
+            for (int c = 0; c < 2; c++)
+                for (int d = 0; d < 2; d++) {
+                    double xk[4] = {0, fx1[a] * cm, fx2[b] * cm, cm}, vk[4] = {0, fv1[c] * v0, fv2[d] * v0, v0}, kc[8];
+                    double e = eq_error(p, xs, vs, xk, vk, kc);
+                    if (!(e < err[3 * a + b])) continue;
+                    model_t t = *m;
+                    for (int j = 0; j < 4; j++) {
+                        t.p[2 + j] = fmax(kc[j], 1e3);
+                        t.p[9 + j] = fmax(kc[4 + j], 10);
+                    }
+                    t.p[6] = xk[1]; t.p[7] = xk[2]; t.p[8] = cm; t.p[13] = vk[1]; t.p[14] = vk[2];
+                    err[3 * a + b] = e;
+                    law[3 * a + b] = t;
+                }
+        }
+    return 0;
+}
+
+/* Start t's crush law found afresh with its support moving (ext_t.support):
+ * the support driven by the recorded crush force, the crush left is the
+ * car's travel less the support's, and of the 9 equation-error laws on it
+ * (law_grid) the one whose simulation fits the record best. Not the least
+ * equation error: that weighs the onset's ringing as force and picks a
+ * stiff first segment (diag_fit_base). 0, or -1 (t unchanged). */
+static int law_on_support(model_t *t, const ext_t *e, const diag_pulse_t *p, diag_sim_t *s)
+{
+    size_t n = p->n;
+    double *f = malloc(3 * n * sizeof *f), err[9];
+    model_t law[9];
+    if (!f) return -1;
+    double *x = f + n, *v = x + n;
+    for (size_t i = 0; i < n; i++) {
+        f[i] = p->x_m[i] > 0 ? fmax(crush_force(p, i), 0) : 0;
+        x[i] = p->x_m[i];
+        v[i] = p->v_ms[i];
+    }
+    e->support(t->p + EXT_N_BASE, f, n, p->dt_s, x, v);
+    int b = -1;
+    if (law_grid(p, x, v, t, law, err) == 0)
+        for (int j = 0; j < 9; j++) {
+            if (isfinite(err[j])) err[j] = diag_ssr(&law[j], p, s);
+            if (isfinite(err[j]) && (b < 0 || err[j] < err[b])) b = j;
+        }
+    if (b >= 0) *t = law[b];
+    free(f);
+    return b >= 0 ? 0 : -1;
+}
+
 /* The caller's start (diag_pulse_t.start) when it is of kind k: polished,
  * and kept in *m when its sum of squares beats *best. */
 static void try_start(model_t *m, const model_kind_t *k, const diag_pulse_t *p, double *best)
@@ -405,14 +470,9 @@ int diag_fit_base(model_t *m, const diag_pulse_t *p)
     memset(m, 0, sizeof *m);
     m->kind = model_kind("pwlpm");
     if (!m->kind) return -1;
-    double cm = 0;
-    for (size_t i = 0; i < p->n; i++) cm = fmax(cm, p->x_m[i]);
-    if (!(cm > 0.01)) return -1;
-    cm *= 1.02;
     double v0 = p->v0_ms;
     m->p[0] = p->mass_kg;
     m->p[1] = v0 * 3.6;
-    m->p[8] = cm;
     m->p[15] = v0 * 3.6;
     m->p[16] = 0;
     /* equation-error starts over a knot grid, the best one per stiffness-knot
@@ -422,27 +482,9 @@ int diag_fit_base(model_t *m, const diag_pulse_t *p)
      * onset's first ringing cycle above the right knots (a held-out control
      * stuck at 0.218 g rms with the first knot at 15% of the crush, while the
      * same record's base fits to 0.195 g with it at 40%) */
-    static const double fx1[] = {0.15, 0.3, 0.42}, fx2[] = {0.55, 0.7, 0.85}, fv1[] = {0.2, 0.4}, fv2[] = {0.6, 0.85};
     double best[9];
     model_t cand[9];
-    for (int a = 0; a < 3; a++)
-        for (int b = 0; b < 3; b++) {
-            best[3 * a + b] = INFINITY;
-            for (int c = 0; c < 2; c++)
-                for (int d = 0; d < 2; d++) {
-                    double xk[4] = {0, fx1[a] * cm, fx2[b] * cm, cm}, vk[4] = {0, fv1[c] * v0, fv2[d] * v0, v0}, kc[8];
-                    double e = eq_error(p, xk, vk, kc);
-                    if (!(e < best[3 * a + b])) continue;
-                    model_t t = *m;
-                    for (int j = 0; j < 4; j++) {
-                        t.p[2 + j] = fmax(kc[j], 1e3);
-                        t.p[9 + j] = fmax(kc[4 + j], 10);
-                    }
-                    t.p[6] = xk[1]; t.p[7] = xk[2]; t.p[13] = vk[1]; t.p[14] = vk[2];
-                    best[3 * a + b] = e;
-                    cand[3 * a + b] = t;
-                }
-        }
+    if (law_grid(p, p->x_m, p->v_ms, m, cand, best)) return -1;
     double f = INFINITY;
     for (int s = 0; s < 9; s++) {
         if (!isfinite(best[s])) continue;
@@ -481,6 +523,28 @@ double diag_refit_base(model_t *m, const model_t *from, const diag_pulse_t *p)
     return f;
 }
 
+/* LM from each of the ns starts t, the best into *m when it beats *best.
+ * On a large grid every start a short way, then the best few to
+ * convergence: most starts settle early in a poor basin, and the good basin
+ * is among the lowest after a few hundred evaluations (screening the
+ * engine's 7 starts to 3 lost fixed-seed case 23's best basin, so small
+ * grids run every start in full). */
+static void run_starts(model_t *t, int ns, const diag_pulse_t *p, model_t *m, double *best)
+{
+    double f[EXT_MAX_START];
+    int screen = ns > 2 * POLISH_STARTS;
+    for (int i = 0; i < ns; i++) f[i] = lsq(&t[i], p, screen ? SCREEN_EVALS : FULL_EVALS);
+    for (int r = 0; r < (screen ? POLISH_STARTS : ns); r++) {
+        int b = -1;
+        for (int i = 0; i < ns; i++)
+            if (isfinite(f[i]) && (b < 0 || f[i] < f[b])) b = i;
+        if (b < 0) break;
+        double g = screen ? lsq(&t[b], p, FULL_EVALS) : f[b];
+        f[b] = INFINITY;  /* taken */
+        if (g < *best) { *best = g; *m = t[b]; }
+    }
+}
+
 int diag_fit_ext(model_t *m, const model_kind_t *k, const model_t *base, const diag_pulse_t *p)
 {
     const ext_t *e = ext_of(k);
@@ -492,34 +556,40 @@ int diag_fit_ext(model_t *m, const model_kind_t *k, const model_t *base, const d
     int ng = e->start(0, p->mass_kg, dmax, (double[DIAG_MAX_EXT_P]){0});
     int ns = e->adapt ? 2 * ng : ng; /* ext.h: each start as is and bent back */
     if (ns > EXT_MAX_START) ns = EXT_MAX_START;
-    /* on a large grid every start a short way, then the best few to
-     * convergence: most starts settle early in a poor basin, and the good
-     * basin is among the lowest after a few hundred evaluations (screening
-     * the engine's 7 starts to 3 lost fixed-seed case 23's best basin, so
-     * small grids run every start in full) */
     model_t t[EXT_MAX_START];
-    double f[EXT_MAX_START];
-    int screen = ns > 2 * POLISH_STARTS;
     for (int i = 0; i < ns; i++) {
         memset(&t[i], 0, sizeof t[i]);
         t[i].kind = k;
         for (int j = 0; j < EXT_N_BASE; j++) t[i].p[j] = base->p[j];
         e->start(i % ng, p->mass_kg, dmax, t[i].p + EXT_N_BASE);
         if (i >= ng) e->adapt(t[i].p);
-        f[i] = lsq(&t[i], p, screen ? SCREEN_EVALS : FULL_EVALS);
     }
     double best = INFINITY;
-    for (int r = 0; r < (screen ? POLISH_STARTS : ns); r++) {
-        int b = -1;
-        for (int i = 0; i < ns; i++)
-            if (isfinite(f[i]) && (b < 0 || f[i] < f[b])) b = i;
-        if (b < 0) break;
-        double g = screen ? lsq(&t[b], p, FULL_EVALS) : f[b];
-        f[b] = INFINITY;  /* taken */
-        if (g < best) { best = g; *m = t[b]; }
-    }
+    run_starts(t, ns, p, m, &best);
     try_start(m, k, p, &best);
     return isfinite(best) ? 0 : -1;
+}
+
+int diag_refine_ext(model_t *m, const diag_pulse_t *p)
+{
+    const ext_t *e = ext_of(m->kind);
+    if (!e || !e->support) return 0;
+    diag_sim_t s;
+    if (diag_sim_alloc(&s, p->n)) { diag_sim_free(&s); return -1; }
+    double best = diag_ssr(m, p, &s), before = best;
+    int ns = e->start(0, p->mass_kg, s.dmax_m, (double[DIAG_MAX_EXT_P]){0});
+    if (ns > EXT_MAX_START) ns = EXT_MAX_START;
+    model_t t[EXT_MAX_START], got = *m;
+    for (int i = 0; i < ns; i++) {
+        t[i] = *m;
+        e->start(i, p->mass_kg, s.dmax_m, t[i].p + EXT_N_BASE);
+        law_on_support(&t[i], e, p, &s);
+    }
+    diag_sim_free(&s);
+    run_starts(t, ns, p, &got, &best);
+    if (!(best < before)) return 0;
+    *m = got;
+    return 1;
 }
 
 int diag_start_check(const model_t *m, char *err, size_t errlen)

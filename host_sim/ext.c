@@ -16,6 +16,13 @@ const ext_t *ext_at(int i)
     return i >= 0 && i < (int)(sizeof catalogue / sizeof catalogue[0]) ? catalogue[i] : NULL;
 }
 
+const ext_t *ext_of(const model_kind_t *k)
+{
+    for (int i = 0; ext_at(i); i++)
+        if (ext_at(i)->kind == k) return ext_at(i);
+    return NULL;
+}
+
 int ext_grid_start(int i, const double *share, int n_share, const double *f, int nf, double mass_kg, double *ext)
 {
     if (i < n_share * nf) { ext[0] = share[i / nf] * mass_kg; ext[1] = f[i % nf]; }

@@ -46,10 +46,21 @@ typedef struct {
      * fit had bent it to imitate that physics. With it, every start is tried
      * twice, as is and bent back; NULL when the base's crush law serves. */
     void (*adapt)(double *p);
+    /* Optional: the crush pushes against a body that moves. For the
+     * extension's values ext and the crush force force_n on it (N, n
+     * samples at step dt_s, from the record), subtract that body's position
+     * and velocity from x and v (the car's), leaving the crush and its
+     * rate. Used once the extension is the finding (diag_refine_ext): its
+     * starts are tried again with the crush law found afresh on the crush
+     * left; NULL when the crush is the car's travel. */
+    void (*support)(const double *ext, const double *force_n, size_t n, double dt_s, double *x, double *v);
 } ext_t;
 
 /* The catalogue in a fixed order; NULL past the end. */
 const ext_t *ext_at(int i);
+
+/* The catalogue's extension of model kind k; NULL when k is none. */
+const ext_t *ext_of(const model_kind_t *k);
 
 /* Start i of a grid over a mass (a share of the car) and a frequency, the
  * shares slowest: ext[0] = share[i / nf] * mass_kg, ext[1] = f[i % nf].

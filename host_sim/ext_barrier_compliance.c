@@ -57,4 +57,17 @@ static void adapt(double *p)
     if (x1 < x2) { p[6] = x1; p[7] = x2; }
 }
 
-const ext_t ext_barrier_compliance = {&model_barrier_compliance, EXT_CONTACT, start, NULL, 0, adapt};
+/* The face driven by the crush force: mb y'' + cb y' + kb y = F, stepped
+ * semi-implicitly (the step is far below the support's period). */
+static void support(const double *ext, const double *force_n, size_t n, double dt_s, double *x, double *v)
+{
+    double mb = ext[0], w = 2 * M_PI * ext[1], y = 0, u = 0;
+    for (size_t i = 0; i < n; i++) {
+        x[i] -= y;
+        v[i] -= u;
+        u += dt_s * (force_n[i] / mb - w * w * y - 2 * ZETA * w * u);
+        y += dt_s * u;
+    }
+}
+
+const ext_t ext_barrier_compliance = {&model_barrier_compliance, EXT_CONTACT, start, NULL, 0, adapt, support};

@@ -9,6 +9,29 @@
 
 extern const model_kind_t model_pwlpm;
 
+/* A 1500 kg car at 15 m/s on n samples of 0.1 ms, record arrays a, v, x. */
+static diag_pulse_t car_pulse(double *a, double *v, double *x, size_t n)
+{
+    diag_pulse_t p;
+    memset(&p, 0, sizeof p);
+    p.n = n;
+    p.dt_s = 1e-4;
+    p.a_g = a; p.v_ms = v; p.x_m = x;
+    p.mass_kg = 1500;
+    p.v0_ms = 15;
+    return p;
+}
+
+/* Model kind `kind` with the pwlpm's values base (extension values 0). */
+static model_t car_model(const char *kind, const double *base)
+{
+    model_t m;
+    memset(&m, 0, sizeof m);
+    m.kind = model_kind(kind);
+    for (int j = 0; j < EXT_N_BASE; j++) m.p[j] = base[j];
+    return m;
+}
+
 int main(void)
 {
     /* N_eff of a w-point moving average: sum h^2 / (sum h)^2 = 1/w */
@@ -155,26 +178,74 @@ int main(void)
         CHECK_REL(q[6], 0.2 * ke[1] / q[3], 1e-12, "x1 moves to the crush");
         CHECK_REL(q[7], 0.45 * ke[2] / q[4], 1e-12, "x2 moves to the crush");
     }
+    /* the barrier's moving support (ext.h support): a face of 600 kg on a
+     * 20 Hz support (10% damping) under a force step F0 from t = 0 moves as
+     * y = F0/kb (1 - e^(-zeta w t) (cos wd t + zeta/sqrt(1 - zeta^2) sin wd t)),
+     * and the hook takes that from the car's travel x (here 0) */
+    {
+        const ext_t *e = ext_of(model_kind("barrier_compliance"));
+        CHECK(e && e->support, "barrier_compliance has a moving support");
+        enum { NF = 2000 };
+        static double fs[NF], xs[NF], vs[NF];
+        const double ext[2] = {600, 20}, wn = 2 * M_PI * 20, z = 0.1, kb = 600 * wn * wn, fstep = 2e5;
+        for (int i = 0; i < NF; i++) { fs[i] = fstep; xs[i] = vs[i] = 0; }
+        if (e && e->support) e->support(ext, fs, NF, 1e-4, xs, vs);
+        double wd = wn * sqrt(1 - z * z), err = 0;
+        for (int i = 0; i < NF; i++) {
+            double t = i * 1e-4, y = fstep / kb * (1 - exp(-z * wn * t) * (cos(wd * t) + z / sqrt(1 - z * z) * sin(wd * t)));
+            err = fmax(err, fabs(-xs[i] - y));
+        }
+        CHECK(err < 0.01 * fstep / kb, "face under a step = damped oscillator: %.2g of F0/kb", err / (fstep / kb));
+    }
+    /* the finding's refinement (diag_refine_ext) on a record made by the
+     * core itself: a 1500 kg car at 54 km/h, linear crush 1.5 MN/m, into a
+     * 600 kg face on a 25 Hz support. From a fit in the wrong basin (a
+     * 3000 kg face on 8 Hz, the crush softened to 0.7 MN/m), where LM alone
+     * stays, its starts, each with the crush law found on the support's
+     * motion, reach the true face */
+    {
+        enum { NR = 2000 };
+        static double ar[NR], vr[NR], xr[NR];
+        diag_pulse_t p = car_pulse(ar, vr, xr, NR);
+        const double base[EXT_N_BASE] = {1500, 54, 1.5e6, 1.5e6, 1.5e6, 1.5e6, 0.2, 0.5, 1, 2e4, 2e4, 2e4, 2e4, 3, 8, 54, 0};
+        model_t m = car_model("barrier_compliance", base);
+        m.p[EXT_N_BASE] = 600;
+        m.p[EXT_N_BASE + 1] = 25;
+        diag_sim_t s;
+        CHECK(diag_sim_alloc(&s, NR) == 0 && diag_simulate(&m, &p, &s) == 0, "simulate the car into the face");
+        memcpy(ar, s.a_g, sizeof ar);
+        memcpy(vr, s.v_ms, sizeof vr);
+        memcpy(xr, s.x_m, sizeof xr);
+        model_t wr = m;
+        wr.p[EXT_N_BASE] = 3000;
+        wr.p[EXT_N_BASE + 1] = 8;
+        for (int j = 2; j < 6; j++) wr.p[j] = 0.7e6;
+        double ssr_wrong = diag_ssr(&wr, &p, &s);
+        model_t lm = wr;
+        double ssr_lm = diag_polish(&lm, &p);
+        CHECK(ssr_lm < ssr_wrong && lm.p[EXT_N_BASE] > 2 * 600,
+              "LM alone stays in the wrong basin (%.0f kg, %.3g g^2)", lm.p[EXT_N_BASE], ssr_lm);
+        CHECK(diag_refine_ext(&wr, &p) == 1, "the refinement finds a better fit");
+        double ssr_ref = diag_ssr(&wr, &p, &s);
+        CHECK(ssr_ref < 1e-6 * ssr_lm, "refined SSR %.3g against LM's %.3g g^2", ssr_ref, ssr_lm);
+        CHECK_REL(wr.p[EXT_N_BASE], 600, 0.05, "face mass recovered");
+        CHECK_REL(wr.p[EXT_N_BASE + 1], 25, 0.03, "support frequency recovered");
+        model_t r = m;
+        r.kind = model_kind("braking_friction");
+        CHECK(diag_refine_ext(&r, &p) == 0, "an extension without a support is left as it is");
+        diag_sim_free(&s);
+    }
     /* extensions against closed forms, through the diagnosis's own
      * simulation (firmware integrator + CFC 60): a vehicle whose crush law is
      * negligible (k, c at their floors) on a 0.2 s grid at 10 kHz */
     {
         enum { NS = 2000 };
         static double a0[NS], v0[NS], x0[NS];
-        diag_pulse_t p;
-        memset(&p, 0, sizeof p);
-        p.n = NS;
-        p.dt_s = 1e-4;
-        p.a_g = a0; p.v_ms = v0; p.x_m = x0;
-        p.mass_kg = 1500;
-        p.v0_ms = 15;
-        model_t m;
-        memset(&m, 0, sizeof m);
-        m.kind = model_kind("braking_friction");
+        diag_pulse_t p = car_pulse(a0, v0, x0, NS);
+        const double base[EXT_N_BASE] = {1500, 54, 10, 10, 10, 10, 0.2, 0.5, 1, 1, 1, 1, 1, 3, 8, 54, 0};
+        model_t m = car_model("braking_friction", base);
         CHECK(m.kind != NULL, "braking_friction is a registered kind");
         if (m.kind) {
-            double base[EXT_N_BASE] = {1500, 54, 10, 10, 10, 10, 0.2, 0.5, 1, 1, 1, 1, 1, 3, 8, 54, 0};
-            for (int j = 0; j < EXT_N_BASE; j++) m.p[j] = base[j];
             m.p[EXT_N_BASE] = 0.5;
             diag_sim_t s;
             CHECK(diag_sim_alloc(&s, NS) == 0 && diag_simulate(&m, &p, &s) == 0, "simulate braking_friction");

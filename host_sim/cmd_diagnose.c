@@ -82,6 +82,8 @@ static void print_json(const diag_result_t *r)
         const diag_cand_t *c = &r->cand[i];
         printf("%s\n    {\"effect\": \"%s\", \"delta_ic\": ", i ? "," : "", c->effect);
         json_num(c->delta_ic);
+        printf(", \"delta_ic_compared\": ");
+        json_num(c->delta_ic_compared);
         printf(", \"delta_ic_band\": ");
         json_num(c->delta_ic_band);
         printf(", \"valid\": %s, \"gain_in_region\": ", c->valid ? "true" : "false");
@@ -144,9 +146,12 @@ static void print_text(const diag_result_t *r)
         printf("mismatch %.1f-%.1f ms  %-22s %s\n", 1e3 * r->win[i].t_start_s, 1e3 * r->win[i].t_end_s,
                diag_phase_name(r->win[i].phase), diag_quantity_name(r->win[i].quantity));
     printf("%-24s %9s  %s\n", "candidate", "delta_BIC", "rmse_g");
-    for (int i = 0; i < r->n_cand; i++)
-        printf("%-24s %9.2f  %.3f%s%s\n", r->cand[i].effect, r->cand[i].delta_ic, r->cand[i].rmse_g,
-               r->cand[i].valid ? "" : "  rejected: ", r->cand[i].valid ? "" : r->cand[i].why_not);
+    for (int i = 0; i < r->n_cand; i++) {
+        char note[160];
+        diag_cand_note(&r->cand[i], note, sizeof note);
+        printf("%-24s %9.2f  %.3f%s%s\n", r->cand[i].effect, r->cand[i].delta_ic, r->cand[i].rmse_g, *note ? "  " : "",
+               note);
+    }
     printf("%-8s %8s %8s %8s %7s %7s %7s\n", "", "a_g", "v_kmh", "x_cm", "SG_M%", "SG_P%", "SG_C%");
     const metrics_t *m[2] = {&r->before, &r->after};
     for (int i = 0; i < 2; i++)

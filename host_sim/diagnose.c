@@ -259,9 +259,10 @@ static void sentence(diag_result_t *r, const diag_pulse_t *p)
                          where, what, r->rebound_before_kmh, r->rebound_after_kmh, r->before.rmse_accel_g,
                          r->after.rmse_accel_g, c->delta_ic, r->n_eff);
         /* a valid rival within the naming margin: the record does not tell
-         * the two apart, and the engineer must hear it */
+         * the two apart, and the engineer must hear it (judged on the like
+         * searches the catalogue was compared on) */
         for (int i = r->best + 1; i < r->n_cand && n > 0 && (size_t)n < sizeof r->explanation; i++)
-            if (r->cand[i].valid && r->cand[i].delta_ic < c->delta_ic - DIAG_DELTA_IC) {
+            if (r->cand[i].valid && r->cand[i].delta_ic_compared < c->delta_ic_compared - DIAG_DELTA_IC) {
                 n += snprintf(r->explanation + n, sizeof r->explanation - (size_t)n,
                               "; %s fits nearly as well (delta BIC %.1f), so the record does not tell the two "
                               "apart", r->cand[i].effect, r->cand[i].delta_ic);
@@ -391,8 +392,9 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
     }
     qsort(r->cand, (size_t)r->n_cand, sizeof r->cand[0], cmp_cand);
 
+    for (int i = 0; i < r->n_cand; i++) r->cand[i].delta_ic_compared = r->cand[i].delta_ic;
     for (int i = 0; i < r->n_cand; i++)
-            if (r->cand[i].valid && r->cand[i].delta_ic < DIAG_DELTA_IC) { r->best = i; break; }
+        if (r->cand[i].valid && r->cand[i].delta_ic < DIAG_DELTA_IC) { r->best = i; break; }
     /* the finding's estimate: the catalogue is compared on like searches,
      * then the named extension's own fit is searched further
      * (diag_refine_ext) and kept when it fits better and still counts */
@@ -449,4 +451,13 @@ void diag_result_free(diag_result_t *r)
     diag_sim_free(&r->sim_aug);
     diag_occ_free(r->occ); /* restraint_slack hook */
     r->occ = NULL;
+}
+
+const char *diag_cand_note(const diag_cand_t *c, char *buf, size_t len)
+{
+    if (!c->valid) snprintf(buf, len, "rejected: %s", c->why_not ? c->why_not : "");
+    else if (c->delta_ic != c->delta_ic_compared)
+        snprintf(buf, len, "named at %.2f, then its fit searched further", c->delta_ic_compared);
+    else snprintf(buf, len, "%s", "");
+    return buf;
 }

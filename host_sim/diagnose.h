@@ -263,6 +263,8 @@ typedef struct {
     double gain_in_region;             /* share of the SSR drop where the physics acts */
     double t_event;                    /* the extension's event (the engine strikes), NAN if never */
     double delta_ic_band;              /* delta BIC of the residual below DIAG_RING_HZ, on that band's N_eff */
+    double delta_ic_compared;          /* delta BIC the catalogue was compared on; the finding's own fit may
+                                          then be searched further (step 7), and delta_ic is the better */
     model_t model;
 } diag_cand_t;
 
@@ -296,5 +298,10 @@ typedef struct {
 /* Diagnose pulse p. Returns 0, or -1 when even the base fit fails. */
 int diagnose(const diag_pulse_t *p, diag_result_t *res);
 void diag_result_free(diag_result_t *res);
+
+/* A table's note on candidate c: "rejected: WHY" when it does not count,
+ * "named at D, then its fit searched further" when step 7 improved it, else
+ * "". The text is in buf (len bytes). */
+const char *diag_cand_note(const diag_cand_t *c, char *buf, size_t len);
 
 #endif

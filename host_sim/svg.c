@@ -155,9 +155,11 @@ int svg_report(const char *dir, const char *source, const diag_pulse_t *p, const
                 m[i]->anova_std);
     fprintf(f, "</table>\n<h2>Candidates</h2><table border=\"1\" cellpadding=\"3\"><tr><th>effect</th>"
                "<th>delta BIC</th><th>RMSE a (g)</th><th>note</th></tr>\n");
-    for (int i = 0; i < r->n_cand; i++)
+    for (int i = 0; i < r->n_cand; i++) {
+        char note[160];
         fprintf(f, "<tr><td>%s</td><td>%.2f</td><td>%.3f</td><td>%s</td></tr>\n", r->cand[i].effect,
-                r->cand[i].delta_ic, r->cand[i].rmse_g, r->cand[i].valid ? "" : r->cand[i].why_not);
+                r->cand[i].delta_ic, r->cand[i].rmse_g, diag_cand_note(&r->cand[i], note, sizeof note));
+    }
     fprintf(f, "</table>\n<p>noise %.3f g, N_eff %.0f; sensor mount term c = %.3g s^2 (every model reads a - c a'')</p>\n",
             r->sigma_g, r->n_eff, r->sim_base.mount_c);
     if (r->occ_load_kg > 0)

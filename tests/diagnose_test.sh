@@ -80,4 +80,27 @@ for s in "confusion matrix" "correct attribution" "false alarms on controls" "mi
          "improving the acceleration RMSE" "parameter recovery"; do
     grep -q "$s" "$tmp/p" && pass || flunk "prove output lacks '$s'"
 done
+# a named barrier's fit is searched further (diagnose.h step 7): fixed-seed
+# barrier case 40 (a 1426 kg face on a 15.5 Hz support, 8.5% of the peak) is
+# named at the like search's delta BIC and refined towards the generator's
+# truth; the report's candidate table says so
+build/crashsynth 40 "$tmp/c40.csv" >/dev/null
+m40=$(grep '^mass_kg' "$tmp/c40.csv.truth" | cut -d' ' -f3); v40=$(grep '^v0_kmh' "$tmp/c40.csv.truth" | cut -d' ' -f3)
+$bin diagnose "$tmp/c40.csv" --mass "$m40" --v0 "$v40" --json --report "$tmp/rep40" >"$tmp/j40" 2>"$tmp/err" && pass \
+    || flunk "diagnose case 40"
+python3 - "$tmp/j40" "$tmp/c40.csv.truth" <<'PY' && pass || flunk "case 40: the refined barrier"
+import json, sys
+d = json.load(open(sys.argv[1]))
+t = dict(l.split(' = ', 1) for l in open(sys.argv[2]).read().splitlines() if ' = ' in l)
+c = d['candidates'][0]
+ok = (d['finding'] == 'barrier_compliance' and c['effect'] == 'barrier_compliance'
+      and c['delta_ic'] < c['delta_ic_compared'] - 1
+      and abs(c['params']['barrier_mass_kg'] / float(t['barrier_mass_kg']) - 1) < 0.1
+      and abs(c['params']['barrier_frequency_hz'] / float(t['barrier_frequency_hz']) - 1) < 0.05)
+if not ok: print(d['finding'], c['delta_ic'], c['delta_ic_compared'], c['params'], t['barrier_mass_kg'], t['barrier_frequency_hz'])
+sys.exit(0 if ok else 1)
+PY
+grep -q "then its fit searched further" "$tmp/rep40/index.html" && pass \
+    || flunk "case 40: the report does not say the fit was searched further"
+
 done_checks diagnose_test

@@ -128,7 +128,7 @@ int main(int argc, char **argv)
     }
     if (seed_base) printf("held-out seeds: seed base %lu\n", seed_base);
     int conf[SYN_EFFECTS][NF] = {{0}};
-    int eff_cases = 0, correct = 0, det_cases = 0, det_correct = 0, controls = 0, alarms = 0, unexpl_ctrl = 0;
+    int eff_cases = 0, correct = 0, det_cases = 0, det_correct = 0, named_cases = 0, named_correct = 0, controls = 0, alarms = 0, unexpl_ctrl = 0;
     int win_total = 0, win_on = 0, improved = 0, correct_findings = 0;
     double perr_sum[SYN_EFFECTS][SYN_MAX_P] = {{0}};
     int perr_n[SYN_EFFECTS] = {0};
@@ -168,6 +168,9 @@ int main(int argc, char **argv)
         snprintf(pat, sizeof pat, "\"effect\": \"%s\"", syn_effect_id(te));
         const char *tc = te ? strstr(jo ? jo : js, pat) : NULL;
         if (tc) dtrue = num_after(tc, "delta_ic");
+        /* ... and whether that refit passes every check a finding must */
+        const char *tv = tc ? key_at(tc, "valid") : NULL;
+        int nameable = tv && strncmp(tv, " true", 5) == 0 && dtrue < -6;
         /* windows */
         int wn = 0, won = 0;
         const char *w = key_at(js, "mismatch"), *wend = key_at(js, "candidates");
@@ -197,9 +200,11 @@ int main(int argc, char **argv)
             win_on += won;
             int det = isfinite(dtrue) && dtrue < -6;
             det_cases += det;
+            named_cases += nameable;
             if (fi == te) {
                 correct++;
                 det_correct += det;
+                named_correct += nameable;
                 correct_findings++;
                 improved += ra < rb;
                 const char *pp = key_at(js, "\"params\": {") ? NULL : NULL;
@@ -245,6 +250,8 @@ int main(int argc, char **argv)
     double won_share = win_total ? (double)win_on / win_total : 1;
     printf("\ncorrect attribution: %d/%d = %.1f%% (goal >= 90%%); on cases detectable in principle "
            "(true structure's delta BIC < -6): %d/%d\n", correct, eff_cases, 100 * att, det_correct, det_cases);
+    printf("  and on those whose true structure's refit passes every check a finding must (band below the "
+           "ringing, no parameter on a search bound, ...): %d/%d\n", named_correct, named_cases);
     printf("false alarms on controls: %d/%d = %.1f%% (goal <= 5%%); controls called unexplained: %d\n", alarms,
            controls, 100 * fa, unexpl_ctrl);
     printf("mismatch windows on target: %d/%d = %.1f%% (goal >= 90%%)\n", win_on, win_total, 100 * won_share);

@@ -76,8 +76,8 @@ done
 
 # the proof's scorer on a subset: runs, prints every section
 build/prove $bin "$tmp" 0 21 31 39 56 >"$tmp/p" 2>&1
-for s in "confusion matrix" "correct attribution" "false alarms on controls" "mismatch windows on target" \
-         "improving the acceleration RMSE" "parameter recovery"; do
+for s in "confusion matrix" "correct attribution" "passes every check a finding must" "false alarms on controls" \
+         "mismatch windows on target" "improving the acceleration RMSE" "parameter recovery"; do
     grep -q "$s" "$tmp/p" && pass || flunk "prove output lacks '$s'"
 done
 # a named barrier's fit is searched further (diagnose.h step 7): fixed-seed

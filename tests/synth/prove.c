@@ -128,7 +128,8 @@ int main(int argc, char **argv)
     }
     if (seed_base) printf("held-out seeds: seed base %lu\n", seed_base);
     int conf[SYN_EFFECTS][NF] = {{0}};
-    int eff_cases = 0, correct = 0, det_cases = 0, det_correct = 0, named_cases = 0, named_correct = 0, controls = 0, alarms = 0, unexpl_ctrl = 0;
+    int eff_cases = 0, correct = 0, det_cases = 0, det_correct = 0, named_cases = 0, named_correct = 0;
+    int controls = 0, alarms = 0, unexpl_ctrl = 0;
     int win_total = 0, win_on = 0, improved = 0, correct_findings = 0;
     double perr_sum[SYN_EFFECTS][SYN_MAX_P] = {{0}};
     int perr_n[SYN_EFFECTS] = {0};
@@ -168,9 +169,10 @@ int main(int argc, char **argv)
         snprintf(pat, sizeof pat, "\"effect\": \"%s\"", syn_effect_id(te));
         const char *tc = te ? strstr(jo ? jo : js, pat) : NULL;
         if (tc) dtrue = num_after(tc, "delta_ic");
-        /* ... and whether that refit passes every check a finding must */
+        /* detectable: that refit's delta BIC below -6; nameable: and it
+         * passes every check a finding must */
         const char *tv = tc ? key_at(tc, "valid") : NULL;
-        int nameable = tv && strncmp(tv, " true", 5) == 0 && dtrue < -6;
+        int det = isfinite(dtrue) && dtrue < -6, nameable = det && tv && strncmp(tv, " true", 5) == 0;
         /* windows */
         int wn = 0, won = 0;
         const char *w = key_at(js, "mismatch"), *wend = key_at(js, "candidates");
@@ -198,7 +200,6 @@ int main(int argc, char **argv)
             eff_cases++;
             win_total += wn;
             win_on += won;
-            int det = isfinite(dtrue) && dtrue < -6;
             det_cases += det;
             named_cases += nameable;
             if (fi == te) {
@@ -207,8 +208,6 @@ int main(int argc, char **argv)
                 named_correct += nameable;
                 correct_findings++;
                 improved += ra < rb;
-                const char *pp = key_at(js, "\"params\": {") ? NULL : NULL;
-                (void)pp;
                 /* the finding's params: the last "params" object in the output */
                 const char *last = NULL, *q = js;
                 while ((q = key_at(q, "params"))) last = q;

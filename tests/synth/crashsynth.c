@@ -18,7 +18,7 @@
 
 static void line(const syn_case_t *c)
 {
-    printf("%2d %-24s %-8s strength %5.1f%%  m %4.0f kg  v0 %4.1f km/h  %2.0f kHz  peak %5.1f g  active %.3f-%.3f s",
+    printf("%2d %-24s %-8s strength %6.3f%%  m %4.0f kg  v0 %4.1f km/h  %2.0f kHz  peak %5.1f g  active %.3f-%.3f s",
            c->index, syn_effect_id(c->truth.effect), c->tier, 100 * c->strength, c->truth.mass_kg,
            c->truth.v0_ms * 3.6, c->noise.fs_hz / 1000, c->peak_g, c->t_active[0], c->t_active[1]);
     for (int i = 0; i < syn_n_params(c->truth.effect); i++)

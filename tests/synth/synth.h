@@ -64,7 +64,8 @@ typedef struct {
     double t_active[2];         /* s: where the effect's physics acts */
     double peak_g;              /* peak |a| of the base pulse (unsmoothed) */
     double occ_peak_g;          /* occupant cases: peak |a| of the occupant's base pulse */
-    double permanent_crush_m;   /* hysteresis: dmax*(1 - 1/ratio) of the truth */
+    double dmax_m;              /* maximum crush of the base pulse */
+    int redraws;                /* cars drawn again to conceal the effect (synth_case.c) */
     const char *tier;           /* "control", "edge", "moderate", "clear" */
 } syn_case_t;
 

@@ -4,14 +4,15 @@
  * Set: 14 controls, then 8 cases per effect. Per effect the strength targets
  * are two "edge" (1-4% of the peak), three "moderate" (4-10%) and three
  * "clear" (10-19%) cases; braking friction is set by mu (0.15-0.9). The
- * compartment link's frequency is set by the strength (25-250 Hz; the
- * catalogue searches up to 150 Hz, where the sensor-mount ringing begins, so
- * the stiffest links are beyond it by design); the front structure is 20-40%
- * of the mass. The
- * strength is max|a_effect - a_base| / max|a_base| with both pulses smoothed
- * to the CFC 60 bandwidth (4.4 ms moving average): an unfiltered measure
- * would count the first-millisecond transients no filtered trace shows.
- * The tier is named from the strength reached (edge < 4% <= moderate < 10%).
+ * compartment link's frequency is set by the strength (25-150 Hz: below the
+ * structural ringing band, see the redraw in syn_case_make_seeded); the
+ * front structure is 20-40% of the mass. The strength is
+ * max|a_effect - a_base| / max|a_base| with both pulses smoothed to the
+ * CFC 60 bandwidth (4.4 ms moving average): an unfiltered measure would
+ * count the first-millisecond transients no filtered trace shows. The tier
+ * is named from the strength reached (edge < 4% <= moderate < 10%): where
+ * the weakest magnitude already exceeds the target (an engine's mounts act
+ * even when it never strikes), the strength reached is above it.
  * Then the occupant cases (synth.h): N_SLACK restraint_slack cases (two
  * edge, two moderate, two clear targets; slack by bisection over 0-0.15 m,
  * strength on the occupant channel) and N_OCC_CONTROL occupant controls
@@ -29,6 +30,10 @@
 #define N_STD (N_CONTROL + PER_EFFECT * (SYN_SLACK - 1))  /* cases without an occupant */
 #define N_SLACK 6
 #define N_OCC_CONTROL 3
+#define DUR_S 0.16
+#define COMPARTMENT_MAX_HZ 150.0 /* the ringing band's lower edge */
+#define REDRAWS 1000
+#define CONCEALED 0.20         /* the bound on an effect's share of the peak */
 
 static const char *const effect_ids[SYN_EFFECTS] = {
     "none", "unloading_hysteresis", "secondary_mass_impact", "sensor_offset",
@@ -71,7 +76,7 @@ static void set_magnitude(syn_truth_t *t, double u)
     case SYN_HYSTERESIS: t->p[0] = 1 + 0.01 * exp(u * log(2000.0)); break;
     case SYN_SECONDARY: t->p[0] = t->aux_gap_hi * (1 - 0.75 * u); break;
     case SYN_BARRIER: t->p[1] = 300 * exp(-u * log(300 / 12.0)); break;
-    case SYN_COMPARTMENT: t->p[1] = 250 * exp(-u * log(250 / 25.0)); break;
+    case SYN_COMPARTMENT: t->p[1] = COMPARTMENT_MAX_HZ * exp(-u * log(COMPARTMENT_MAX_HZ / 25.0)); break;
     case SYN_SLACK: t->p[0] = 0.15 * u; break;
     default: break;
     }
@@ -134,7 +139,7 @@ static void draw_base(syn_case_t *c, rng_t *r)
     syn_noise_t *z = &c->noise;
     z->fs_hz = (c->index % 2) ? 20000 : 10000;
     z->pre_s = range(r, 0.010, 0.020);
-    z->dur_s = 0.16;
+    z->dur_s = DUR_S;
     z->bias_g = range(r, -0.3, 0.3);
     z->white_g = range(r, 0.05, 0.4);
     z->ring_share = range(r, 0.03, 0.10);
@@ -167,6 +172,42 @@ static void draw_effect(syn_case_t *c, rng_t *r, int slot)
     }
 }
 
+/* The car, its effect and occupant, and the base pulse's peaks; returns the
+ * base pulse (smoothed) in base_s and its peak in *peak_s. */
+static void draw_case(syn_case_t *c, rng_t *r, int eff, double *base, double *base_s, double *tmp, double *peak_s)
+{
+    int index = c->index;
+    memset(&c->truth, 0, sizeof c->truth);
+    c->truth.effect = eff;
+    c->tier = "control";
+    draw_base(c, r);
+    static const int slack_slot[N_SLACK] = {0, 1, 2, 3, 5, 6};
+    if (eff == SYN_SLACK) draw_effect(c, r, slack_slot[index - N_STD]);
+    else if (eff != SYN_NONE) draw_effect(c, r, (index - N_CONTROL) % PER_EFFECT);
+    if (index >= N_STD) {
+        c->truth.occupant = 1;
+        c->truth.occ_kg = range(r, 60, 100);
+        c->truth.occ_hz = range(r, 6, 14);
+        c->truth.occ_zeta = range(r, 0.1, 0.4);
+    }
+    if (eff == SYN_HYSTERESIS) /* flatten k near max crush: ratio 1 then nears elastic unloading */
+        c->truth.kval[3] = c->truth.kval[2] = 0.5 * (c->truth.kval[2] + c->truth.kval[3]);
+
+    size_t n = n_after(c);
+    double dmax, peak = 0, opeak = 0;
+    syn_truth_run2(&c->truth, 1, c->noise.fs_hz, n, base, tmp, &dmax);
+    for (size_t i = 0; i < n; i++) { peak = fmax(peak, fabs(base[i])); opeak = fmax(opeak, fabs(tmp[i])); }
+    c->peak_g = peak / G0;
+    c->occ_peak_g = c->truth.occupant ? opeak / G0 : 0;
+    if (eff == SYN_SLACK) memcpy(base, tmp, n * sizeof *base);
+    smooth(base, n, c->noise.fs_hz, base_s);
+    *peak_s = 0;
+    for (size_t i = 0; i < n; i++) *peak_s = fmax(*peak_s, fabs(base_s[i]));
+    c->noise.range_g = c->peak_g * 1.6 < 100 ? 100 : 200;
+    c->dmax_m = dmax;
+    c->truth.aux_gap_hi = 1.05 * dmax;
+}
+
 void syn_case_make_seeded(syn_case_t *c, int index, unsigned long seed_base)
 {
     memset(c, 0, sizeof *c);
@@ -175,36 +216,29 @@ void syn_case_make_seeded(syn_case_t *c, int index, unsigned long seed_base)
     rng_t r = {c->seed};
     int eff = index < N_CONTROL ? SYN_NONE : index < N_STD ? 1 + (index - N_CONTROL) / PER_EFFECT
             : index < N_STD + N_SLACK ? SYN_SLACK : SYN_NONE;
-    c->truth.effect = eff;
-    c->tier = "control";
-    draw_base(c, &r);
-    static const int slack_slot[N_SLACK] = {0, 1, 2, 3, 5, 6};
-    if (eff == SYN_SLACK) draw_effect(c, &r, slack_slot[index - N_STD]);
-    else if (eff != SYN_NONE) draw_effect(c, &r, (index - N_CONTROL) % PER_EFFECT);
-    if (index >= N_STD) {
-        c->truth.occupant = 1;
-        c->truth.occ_kg = range(&r, 60, 100);
-        c->truth.occ_hz = range(&r, 6, 14);
-        c->truth.occ_zeta = range(&r, 0.1, 0.4);
-    }
-    if (eff == SYN_HYSTERESIS) /* flatten k near max crush: ratio 1 then nears elastic unloading */
-        c->truth.kval[3] = c->truth.kval[2] = 0.5 * (c->truth.kval[2] + c->truth.kval[3]);
-
-    size_t n = n_after(c);
+    size_t n = (size_t)lround(DUR_S * 20000); /* the longest record drawn (20 kHz) */
     double *base = malloc(n * sizeof *base), *acc = malloc(n * sizeof *acc);
     double *base_s = malloc(n * sizeof *base_s), *tmp = malloc(n * sizeof *tmp);
     if (!base || !acc || !base_s || !tmp) { free(base); free(acc); free(base_s); free(tmp); return; }
-    double dmax;
-    double tmax = syn_truth_run2(&c->truth, 1, c->noise.fs_hz, n, base, tmp, &dmax);
-    double peak = 0, peak_s = 0, opeak = 0;
-    for (size_t i = 0; i < n; i++) { peak = fmax(peak, fabs(base[i])); opeak = fmax(opeak, fabs(tmp[i])); }
-    c->peak_g = peak / G0;
-    c->occ_peak_g = c->truth.occupant ? opeak / G0 : 0;
-    if (eff == SYN_SLACK) memcpy(base, tmp, n * sizeof *base);
-    smooth(base, n, c->noise.fs_hz, base_s);
-    for (size_t i = 0; i < n; i++) peak_s = fmax(peak_s, fabs(base_s[i]));
-    c->noise.range_g = c->peak_g * 1.6 < 100 ? 100 : 200;
-    c->truth.aux_gap_hi = 1.05 * dmax;
+    double peak_s;
+    draw_case(c, &r, eff, base, base_s, tmp, &peak_s);
+    n = n_after(c);
+    /* Concealed, at the strength designed: when even the weakest magnitude
+     * shows 20% of the peak or more, the effect cannot be concealed on this
+     * car, and it is drawn again (an engine whose mounts alone show 20%). A
+     * compartment link is concealed by its stiffness, but a link in the
+     * ringing band (from 150 Hz) is a sensor-mount mode, the noise itself:
+     * when even a 150 Hz link shows more than the target share, the car is
+     * drawn again too. */
+    for (int redraw = 0; eff != SYN_NONE && eff != SYN_OFFSET && eff != SYN_FRICTION && redraw < REDRAWS;
+         redraw++) {
+        set_magnitude(&c->truth, 0);
+        double weakest = strength_of(c, base_s, acc, tmp, n, peak_s);
+        if (weakest < CONCEALED && (eff != SYN_COMPARTMENT || weakest <= c->target_share)) break;
+        draw_case(c, &r, eff, base, base_s, tmp, &peak_s);
+        n = n_after(c);
+        c->redraws = redraw + 1;
+    }
 
     if (eff == SYN_OFFSET) {
         c->truth.p[0] = (uni(&r) < 0.5 ? -1 : 1) * c->target_share * peak_s / G0;
@@ -230,9 +264,8 @@ void syn_case_make_seeded(syn_case_t *c, int index, unsigned long seed_base)
             if (fabs(tmp[i] - base_s[i]) > 0.05 * m) { if (i0 == n) i0 = i; i1 = i; }
         c->t_active[0] = (double)i0 / c->noise.fs_hz;
         c->t_active[1] = (double)i1 / c->noise.fs_hz;
-        if (eff == SYN_HYSTERESIS) c->truth.p[1] = dmax * (1 - 1 / c->truth.p[0]);
+        if (eff == SYN_HYSTERESIS) c->truth.p[1] = c->dmax_m * (1 - 1 / c->truth.p[0]);
     }
-    (void)tmax;
     free(base); free(acc); free(base_s); free(tmp);
 }
 
@@ -363,6 +396,7 @@ int syn_case_write(const syn_case_t *c, const char *path)
     fprintf(f, "t_active_start_s = %.5f\nt_active_end_s = %.5f\n", c->t_active[0], c->t_active[1]);
     for (int i = 0; i < syn_n_params(t->effect); i++)
         fprintf(f, "%s = %.6g\n", syn_param_name(t->effect, i), t->p[i]);
+    if (c->redraws) fprintf(f, "cars_redrawn = %d\n", c->redraws);
     fprintf(f, "mass_kg = %.3f\nv0_kmh = %.4f\nfs_hz = %.0f\npeak_g = %.4f\n", t->mass_kg, t->v0_ms * 3.6,
             c->noise.fs_hz, c->peak_g);
     fprintf(f, "white_g = %.4f\nring_share = %.4f\nring_hz = %.1f,%.1f\nbias_g = %.4f\nrange_g = %.0f\n",

@@ -69,6 +69,13 @@ static double gauss(rng_t *r)
 
 static size_t n_after(const syn_case_t *c) { return (size_t)lround(c->noise.dur_s * c->noise.fs_hz); }
 
+/* The effects whose strength is set by a magnitude (bisection); an offset
+ * is set from the peak, a friction by its mu. */
+static int by_magnitude(int effect)
+{
+    return effect != SYN_NONE && effect != SYN_OFFSET && effect != SYN_FRICTION;
+}
+
 /* Map the magnitude u in [0, 1] onto the effect's strength parameter. */
 static void set_magnitude(syn_truth_t *t, double u)
 {
@@ -230,8 +237,7 @@ void syn_case_make_seeded(syn_case_t *c, int index, unsigned long seed_base)
      * ringing band (from 150 Hz) is a sensor-mount mode, the noise itself:
      * when even a 150 Hz link shows more than the target share, the car is
      * drawn again too. */
-    for (int redraw = 0; eff != SYN_NONE && eff != SYN_OFFSET && eff != SYN_FRICTION && redraw < REDRAWS;
-         redraw++) {
+    for (int redraw = 0; by_magnitude(eff) && redraw < REDRAWS; redraw++) {
         set_magnitude(&c->truth, 0);
         double weakest = strength_of(c, base_s, acc, tmp, n, peak_s);
         if (weakest < CONCEALED && (eff != SYN_COMPARTMENT || weakest <= c->target_share)) break;
@@ -242,7 +248,7 @@ void syn_case_make_seeded(syn_case_t *c, int index, unsigned long seed_base)
 
     if (eff == SYN_OFFSET) {
         c->truth.p[0] = (uni(&r) < 0.5 ? -1 : 1) * c->target_share * peak_s / G0;
-    } else if (eff != SYN_NONE && eff != SYN_FRICTION) {
+    } else if (by_magnitude(eff)) {
         double a = 0, b = 1;
         set_magnitude(&c->truth, b);
         if (strength_of(c, base_s, acc, tmp, n, peak_s) > c->target_share) {

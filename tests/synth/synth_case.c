@@ -30,7 +30,8 @@
 #define N_STD (N_CONTROL + PER_EFFECT * (SYN_SLACK - 1))  /* cases without an occupant */
 #define N_SLACK 6
 #define N_OCC_CONTROL 3
-#define DUR_S 0.16
+#define DUR_S 0.16             /* s of record after impact */
+#define FS_HI 20000.0          /* Hz; the cases alternate 20 and 10 kHz */
 #define COMPARTMENT_MAX_HZ 150.0 /* the ringing band's lower edge */
 #define REDRAWS 1000
 #define CONCEALED 0.20         /* the bound on an effect's share of the peak */
@@ -144,7 +145,7 @@ static void draw_base(syn_case_t *c, rng_t *r)
         t->cval[i] = ceq * range(r, 0.5, 1.5);
     }
     syn_noise_t *z = &c->noise;
-    z->fs_hz = (c->index % 2) ? 20000 : 10000;
+    z->fs_hz = (c->index % 2) ? FS_HI : FS_HI / 2;
     z->pre_s = range(r, 0.010, 0.020);
     z->dur_s = DUR_S;
     z->bias_g = range(r, -0.3, 0.3);
@@ -223,7 +224,7 @@ void syn_case_make_seeded(syn_case_t *c, int index, unsigned long seed_base)
     rng_t r = {c->seed};
     int eff = index < N_CONTROL ? SYN_NONE : index < N_STD ? 1 + (index - N_CONTROL) / PER_EFFECT
             : index < N_STD + N_SLACK ? SYN_SLACK : SYN_NONE;
-    size_t n = (size_t)lround(DUR_S * 20000); /* the longest record drawn (20 kHz) */
+    size_t n = (size_t)lround(DUR_S * FS_HI); /* the longest record drawn */
     double *base = malloc(n * sizeof *base), *acc = malloc(n * sizeof *acc);
     double *base_s = malloc(n * sizeof *base_s), *tmp = malloc(n * sizeof *tmp);
     if (!base || !acc || !base_s || !tmp) { free(base); free(acc); free(base_s); free(tmp); return; }

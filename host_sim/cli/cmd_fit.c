@@ -13,8 +13,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#include "cli/channels.h"
 #include "cli/cli.h"
 #include "cli/cmd.h"
+#include "diagnose/ext.h"
 #include "fit/fit.h"
 #include "models/model_file.h"
 
@@ -25,7 +27,8 @@ static int usage(void)
             "         [--seed N] [--optimizer default|ga|de|cmaes|nm|lm] [--evals N]\n"
             "         [--t-end S] [--cfc N] [--objective l2|l1] [--weights A,V,X]\n"
             "         [--substeps N] [--nnls-seeds] [--set NAME=VALUE]...\n"
-            "         [--occupant FILE] [--target FILE [--target-mass KG] [--target-v0 KMH]]\n" CLI_RECORD_USAGE);
+            "         [--occupant FILE] [--target FILE [--target-mass KG] [--target-v0 KMH]]\n"
+            "         [--engine SEL] [--validate SEL,...]   (--channel A,B,...: their mean)\n" CLI_RECORD_USAGE);
     return 2;
 }
 
@@ -50,7 +53,7 @@ static const char *const mnames[] = {"default", "ga", "de", "cmaes", "nm", "lm"}
 
 int cmd_fit(int argc, char **argv)
 {
-    const char *kind_name = NULL, *file = NULL, *out = NULL, *occ = NULL, *tgt = NULL;
+    const char *kind_name = NULL, *file = NULL, *out = NULL, *occ = NULL, *tgt = NULL, *engine = NULL, *validate = NULL;
     const char *set[MAX_SET];
     int n_set = 0, json = 0;
     double seed = 1, evals = 0, t_end = 0, cfc = 60, substeps = 1;
@@ -77,6 +80,8 @@ int cmd_fit(int argc, char **argv)
         else if (!strcmp(a, "-o")) out = val;
         else if (!strcmp(a, "--occupant")) occ = val;
         else if (!strcmp(a, "--target")) tgt = val;
+        else if (!strcmp(a, "--engine")) engine = val;
+        else if (!strcmp(a, "--validate")) validate = val;
         else if (!strcmp(a, "--target-mass")) { if (cli_limit("fit", a, val, LIM_MASS, &t_mass)) return 2; }
         else if (!strcmp(a, "--target-v0")) { if (cli_number("fit", a, val, 0, LIM_SPEED_HI, &t_v0)) return 2; }
         else if (!strcmp(a, "--seed")) { if (cli_number("fit", a, val, 0, 4294967295.0, &seed) || seed != floor(seed)) return 2; }
@@ -132,6 +137,11 @@ int cmd_fit(int argc, char **argv)
         return 2;
     }
     int is_occ = model_param_index(kind, "occupant_kg") >= 0, is_vtv = model_param_index(kind, "target_kmh") >= 0;
+    const ext_t *ext = ext_of(kind);
+    if (engine && !(ext && ext->needs_engine)) {
+        fprintf(stderr, "crashsim fit: %s has no engine mass to take --engine (front_load_path has)\n", kind->name);
+        return 2;
+    }
     if ((occ && !is_occ) || (tgt && !is_vtv)) {
         fprintf(stderr, "crashsim fit: %s takes no %s channel\n", kind->name, occ ? "--occupant" : "--target");
         return 2;
@@ -146,13 +156,17 @@ int cmd_fit(int argc, char **argv)
     pulse_t pul[2];
     memset(rec, 0, sizeof rec);
     memset(pul, 0, sizeof pul);
-    int rc = 1, n_ch = occ || tgt ? 2 : 1;
+    int rc = 1, n_ch = occ || tgt || engine ? 2 : 1;
+    cli_val_t val = {0};
+    val_fig_t vf[CLI_MAX_VALIDATE], vb[CLI_MAX_VALIDATE];
+    model_t base = {0};
     fit_opts_t o;
     fit_result_t res;
     memset(&o, 0, sizeof o);
-    const char *files[2] = {file, occ ? occ : tgt};
-    for (int c = 0; c < n_ch; c++)
-        if (cli_read("fit", &rec[c], files[c], c == 0 ? &ro : occ ? &occupant_channel : NULL)) goto done;
+    const char *files[2] = {file, occ ? occ : tgt ? tgt : file};
+    rec_opts_t eng = {.channel = engine};
+    if (cli_read_vehicle("fit", &rec[0], file, &ro)) goto done;
+    if (n_ch == 2 && cli_read("fit", &rec[1], files[1], occ ? &occupant_channel : engine ? &eng : NULL)) goto done;
     pulse_opts_t po = {REC_AX, (int)cfc, t_end, 0, 0, 0};
     if (pulse_prepare(&pul[0], &rec[0], &po, err, sizeof err)) {
         fprintf(stderr, "crashsim fit: %s: %s\n", file, err);
@@ -170,6 +184,7 @@ int cmd_fit(int argc, char **argv)
     for (int i = 0; i < kind->n_params; i++)
         o.model.p[i] = kind->params[i].flags & MP_OPTIONAL ? kind->params[i].lo : NAN;
     fit_inputs_from_pulse(&o.model, &pul[0]);
+    if (ext) ext_inputs(ext, &o.model);
     if (n_ch == 2) {
         /* Second channel: the occupant rides at the vehicle's speed; the
          * head-on target moves towards the bullet at its own speed. */
@@ -243,6 +258,9 @@ int cmd_fit(int argc, char **argv)
     }
     o.ch[0] = &pul[0];
     o.ch[1] = n_ch == 2 ? &pul[1] : NULL;
+    /* the engine's residuals relative to its own peak: its larger swings do
+     * not outweigh the vehicle's channel */
+    if (engine && pul[1].peak_g > 0) o.ch_weight[1] = pul[0].peak_g / pul[1].peak_g;
     o.method = method;
     o.objective = objective;
     o.w_accel = w[0], o.w_vel = w[1], o.w_disp = w[2];
@@ -253,7 +271,14 @@ int cmd_fit(int argc, char **argv)
     progress_t pr = {isatty(2), -1e9};
     o.progress = progress;
     o.pctx = &pr;
-    int frc = fit_run(&o, &res, err, sizeof err);
+    if (cli_val_read("fit", &val, file, validate, &pul[0])) goto done;
+    int staged = ext && !ext->needs_occupant && method == FIT_DEFAULT;
+    int frc = staged ? ext_fit(ext, &o, &res, err, sizeof err) : fit_run(&o, &res, err, sizeof err);
+    if (!frc && val.n && kind != model_kind("pwlpm") && val_base_fit(&o, &base, err, sizeof err)) frc = -1;
+    if (!frc && val.n && cli_val_run(&val, &res.model, base.kind ? &base : NULL, o.substeps, vf, vb, NULL)) {
+        snprintf(err, sizeof err, "the validation's prediction failed");
+        frc = -1;
+    }
     if (pr.tty) fprintf(stderr, "\r%60s\r", "");
     if (frc) {
         fprintf(stderr, "crashsim fit: %s: %s\n", file, err);
@@ -280,10 +305,11 @@ int cmd_fit(int argc, char **argv)
         metrics_print_json(stdout, &res.metrics[0]);
         printf("}");
         if (n_ch == 2) {
-            printf(", \"metrics_%s\": {", occ ? "occupant" : "target");
+            printf(", \"metrics_%s\": {", occ ? "occupant" : tgt ? "target" : "engine");
             metrics_print_json(stdout, &res.metrics[1]);
             printf("}");
         }
+        if (val.n) cli_val_print_json(&val, vf, base.kind ? vb : NULL);
         printf("}\n");
     } else {
         char setup[400];
@@ -294,13 +320,15 @@ int cmd_fit(int argc, char **argv)
         for (int c = 0; c < n_ch; c++) {
             const metrics_t *m = &res.metrics[c];
             printf("%s: RMSE %.4g g, %.4g km/h, %.4g cm; MAE %.4g g; Sprague-Geers M %.3g%% P %.3g%% C %.3g%%; ANOVA mean %.3g%% std %.3g%%\n",
-                   c == 0 ? "fit" : occ ? "occupant" : "target", m->rmse_accel_g, m->rmse_vel_kmh, m->rmse_disp_cm,
-                   m->mae_accel_g, m->sg_m, m->sg_p, m->sg_c, m->anova_mean, m->anova_std);
+                   c == 0 ? "fit" : occ ? "occupant" : tgt ? "target" : "engine", m->rmse_accel_g, m->rmse_vel_kmh,
+                   m->rmse_disp_cm, m->mae_accel_g, m->sg_m, m->sg_p, m->sg_c, m->anova_mean, m->anova_std);
         }
+        cli_val_print_text(&val, vf, base.kind ? vb : NULL, kind->name);
         if (out) printf("wrote %s\n", out);
     }
     rc = 0;
 done:
+    cli_val_free(&val);
     for (int c = 0; c < 2; c++) {
         pulse_free(&pul[c]);
         record_free(&rec[c]);

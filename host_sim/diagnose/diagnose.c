@@ -306,7 +306,7 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
     for (int i = 0; ext_at(i) && r->n_cand < DIAG_MAX_CAND; i++) {
         const ext_t *e = ext_at(i);
         diag_cand_t *c = &r->cand[r->n_cand];
-        if (e->needs_occupant) continue;
+        if (e->needs_occupant || e->needs_engine) continue;
         memset(c, 0, sizeof *c);
         c->effect = e->kind->name;
         if (diag_fit_ext(&c->model, e->kind, &r->base, p)) continue;

@@ -553,7 +553,7 @@ int diag_fit_ext(model_t *m, const model_kind_t *k, const model_t *base, const d
     if (diag_sim_alloc(&s, p->n)) { diag_sim_free(&s); return -1; }
     double dmax = diag_simulate(base, p, &s) ? base->p[8] : s.dmax_m;
     diag_sim_free(&s);
-    int ng = e->start(0, p->mass_kg, dmax, (double[DIAG_MAX_EXT_P]){0});
+    int ng = e->start(0, p->mass_kg, dmax, (double[EXT_MAX_P]){0});
     int ns = e->adapt ? 2 * ng : ng; /* ext.h: each start as is and bent back */
     if (ns > EXT_MAX_START) ns = EXT_MAX_START;
     model_t t[EXT_MAX_START];
@@ -577,7 +577,7 @@ int diag_refine_ext(model_t *m, const diag_pulse_t *p)
     diag_sim_t s;
     if (diag_sim_alloc(&s, p->n)) { diag_sim_free(&s); return -1; }
     double best = diag_ssr(m, p, &s), before = best;
-    int ns = e->start(0, p->mass_kg, s.dmax_m, (double[DIAG_MAX_EXT_P]){0});
+    int ns = e->start(0, p->mass_kg, s.dmax_m, (double[EXT_MAX_P]){0});
     if (ns > EXT_MAX_START) ns = EXT_MAX_START;
     model_t t[EXT_MAX_START], got = *m;
     for (int i = 0; i < ns; i++) {
@@ -595,7 +595,7 @@ int diag_refine_ext(model_t *m, const diag_pulse_t *p)
 int diag_start_check(const model_t *m, char *err, size_t errlen)
 {
     const ext_t *e = ext_of(m->kind);
-    if (m->kind == model_kind("pwlpm") || (e && !e->needs_occupant)) return 0;
+    if (m->kind == model_kind("pwlpm") || (e && !e->needs_occupant && !e->needs_engine)) return 0;
     snprintf(err, errlen, "start model %s: not the pwlpm or a vehicle-channel extension of the catalogue",
              m->kind->name);
     return -1;

@@ -3,12 +3,13 @@
 #include "diagnose/ext.h"
 
 extern const ext_t ext_unloading_hysteresis, ext_secondary_mass_impact, ext_sensor_offset,
-    ext_barrier_compliance, ext_compartment_compliance, ext_braking_friction, ext_restraint_slack;
+    ext_barrier_compliance, ext_compartment_compliance, ext_braking_friction, ext_restraint_slack, ext_front_load_path;
 
 static const ext_t *const catalogue[] = {
     &ext_unloading_hysteresis, &ext_secondary_mass_impact, &ext_sensor_offset,
     &ext_barrier_compliance,   &ext_compartment_compliance, &ext_braking_friction,
     &ext_restraint_slack, /* only with an occupant channel (ext_restraint_slack.h) */
+    &ext_front_load_path, /* fitted with an engine channel (crashsim fit --engine) */
 };
 
 const ext_t *ext_at(int i)

@@ -15,10 +15,12 @@
 #define EXT_H
 
 #include <stddef.h>
+#include "fit/fit.h"
 #include "models/model.h"
 
 #define EXT_N_BASE 17   /* parameters of the pwlpm, first in every extension */
 #define EXT_MAX_START 18
+#define EXT_MAX_P 16     /* own parameters of an extension, at most */
 
 /* Where an extension's physics acts, on the augmented model's time line. */
 enum {
@@ -54,7 +56,21 @@ typedef struct {
      * starts are tried again with the crush law found afresh on the crush
      * left; NULL when the crush is the car's travel. */
     void (*support)(const double *ext, const double *force_n, size_t n, double dt_s, double *x, double *v);
+    int needs_engine;           /* two channels, the vehicle's and its engine's (mass 1): fitted by
+                                   `crashsim fit --engine`, not offered to the one-channel diagnosis */
 } ext_t;
+
+/* Fit extension e (not one that needs the occupant) to the channels of o as
+ * fit_run would (o->ch[0] the vehicle, o->ch[1] mass 1 or NULL; o->model
+ * with the inputs set, an own input NAN takes the starts' value): the base
+ * pwlpm to the vehicle's channel first; then each of e's starts, bent back
+ * by e->adapt, with only the extension's own parameters free; then every
+ * free parameter from the best three. 0, or -1 with err. */
+int ext_fit(const ext_t *e, const fit_opts_t *o, fit_result_t *res, char *err, size_t errlen);
+
+/* The inputs among e's own parameters that m leaves NAN take the value of
+ * e's first start (for m's mass and crush): the extension's prior. */
+void ext_inputs(const ext_t *e, model_t *m);
 
 /* The catalogue in a fixed order; NULL past the end. */
 const ext_t *ext_at(int i);

@@ -25,7 +25,7 @@ typedef struct {
     int ngr, gr[OPT_MAX_N][3], grn[OPT_MAX_N]; /* knot groups kept in order (search indices) */
     double lo[OPT_MAX_N], hi[OPT_MAX_N]; /* search coordinates */
     int n_ch, mass[2];
-    double sign[2];
+    double sign[2], weight[2];
     size_t n;                        /* samples compared per channel */
     int substeps;
     double dt;
@@ -128,10 +128,10 @@ static double simulate(ctx_t *c, const double *z, double bound, double *r)
         for (int ch = 0; ch < c->n_ch; ch++) {
             const pulse_t *p = c->o->ch[ch];
             int q = 0, mi = mass[ch];
-            double sg = c->sign[ch];
-            double e[3] = {c->wa * (sg * s.acc[mi] / CS_G + off[ch] - p->a_g[i]),
-                           c->wv * 3.6 * (sg * s.v[mi] - p->v_ms[i]),
-                           c->wx * 100 * (sg * s.x[mi] - p->x_m[i])};
+            double sg = c->sign[ch], wc = c->weight[ch];
+            double e[3] = {wc * c->wa * (sg * s.acc[mi] / CS_G + off[ch] - p->a_g[i]),
+                           wc * c->wv * 3.6 * (sg * s.v[mi] - p->v_ms[i]),
+                           wc * c->wx * 100 * (sg * s.x[mi] - p->x_m[i])};
             double w[3] = {c->wa, c->wv, c->wx};
             for (int k = 0; k < 3; k++) {
                 if (w[k] == 0) continue;
@@ -218,7 +218,10 @@ static int setup(ctx_t *c, const fit_opts_t *o, char *err, size_t errlen)
     c->substeps = o->substeps > 1 ? o->substeps : 1;
     c->mass[0] = -1;
     c->mass[1] = 1;
-    for (int ch = 0; ch < 2; ch++) c->sign[ch] = o->ch_sign[ch] != 0 ? o->ch_sign[ch] : 1;
+    for (int ch = 0; ch < 2; ch++) {
+        c->sign[ch] = o->ch_sign[ch] != 0 ? o->ch_sign[ch] : 1;
+        c->weight[ch] = o->ch_weight[ch] > 0 ? o->ch_weight[ch] : 1;
+    }
     c->wa = o->w_accel, c->wv = o->w_vel, c->wx = o->w_disp;
     if (c->wa == 0 && c->wv == 0 && c->wx == 0) c->wa = 1;
     c->nq = (c->wa != 0) + (c->wv != 0) + (c->wx != 0);

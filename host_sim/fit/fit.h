@@ -52,6 +52,7 @@ typedef struct {
     uint64_t free_mask;       /* bit i: fit parameter i; 0 = every non-MP_INPUT one */
     const pulse_t *ch[2];     /* ch[1] may be NULL */
     double ch_sign[2];        /* 0 counts as +1 */
+    double ch_weight[2];      /* each channel's residuals times this; 0 counts as 1 */
     int method;               /* FIT_* */
     int objective;            /* FIT_L2, FIT_L1, FIT_AUTO (L1 for GA, else L2) */
     double w_accel, w_vel, w_disp; /* all 0 = 1, 0, 0 */

@@ -10,7 +10,7 @@
 
 #define MODEL_KINDS(X) X(msd1) X(cubic) X(pwlpm) X(msd2) X(occupant) X(vtv) \
     X(unloading_hysteresis) X(secondary_mass_impact) X(sensor_offset) X(barrier_compliance) \
-    X(compartment_compliance) X(braking_friction) X(restraint_slack) /* diagnosis catalogue, host_sim/ext_*.c */
+    X(compartment_compliance) X(braking_friction) X(restraint_slack) X(front_load_path) /* diagnosis catalogue, host_sim/ext_*.c */
 
 #define DECLARE(name) extern const model_kind_t model_##name;
 #define ENTRY(name) &model_##name,

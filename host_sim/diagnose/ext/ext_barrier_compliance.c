@@ -70,4 +70,4 @@ static void support(const double *ext, const double *force_n, size_t n, double d
     }
 }
 
-const ext_t ext_barrier_compliance = {&model_barrier_compliance, EXT_CONTACT, start, NULL, 0, adapt, support};
+const ext_t ext_barrier_compliance = {&model_barrier_compliance, EXT_CONTACT, start, NULL, 0, adapt, support, 0};

@@ -27,4 +27,4 @@ static int start(int i, double mass_kg, double dmax_m, double *ext)
     return 1;
 }
 
-const ext_t ext_braking_friction = {&model_braking_friction, EXT_ALL, start, NULL, 0, NULL, NULL};
+const ext_t ext_braking_friction = {&model_braking_friction, EXT_ALL, start, NULL, 0, NULL, NULL, 0};

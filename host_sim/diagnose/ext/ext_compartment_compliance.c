@@ -54,4 +54,4 @@ static int start(int i, double mass_kg, double dmax_m, double *ext)
     return ext_grid_start(i, share, 3, f, 6, mass_kg, ext);
 }
 
-const ext_t ext_compartment_compliance = {&model_compartment_compliance, EXT_CONTACT, start, NULL, 0, NULL, NULL};
+const ext_t ext_compartment_compliance = {&model_compartment_compliance, EXT_CONTACT, start, NULL, 0, NULL, NULL, 0};

@@ -69,7 +69,7 @@ static int event(const model_sys_t *sys, const double *x)
     return x[1] - x[0] >= sys->lpm.elem[1].gap;
 }
 
-const ext_t ext_restraint_slack = {&model_restraint_slack, EXT_AFTER_EVENT, start, event, 1, NULL, NULL};
+const ext_t ext_restraint_slack = {&model_restraint_slack, EXT_AFTER_EVENT, start, event, 1, NULL, NULL, 0};
 
 int diag_occ_add(diag_pulse_t *p, const record_t *r, double occupant_kg, char *err, size_t errlen)
 {

@@ -66,4 +66,4 @@ static int event(const model_sys_t *sys, const double *x)
     return x[1] > sys->lpm.elem[3].gap;
 }
 
-const ext_t ext_secondary_mass_impact = {&model_secondary_mass_impact, EXT_AFTER_EVENT, start, event, 0, NULL, NULL};
+const ext_t ext_secondary_mass_impact = {&model_secondary_mass_impact, EXT_AFTER_EVENT, start, event, 0, NULL, NULL, 0};

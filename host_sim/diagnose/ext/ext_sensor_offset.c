@@ -25,4 +25,4 @@ static int start(int i, double mass_kg, double dmax_m, double *ext)
     return 2;
 }
 
-const ext_t ext_sensor_offset = {&model_sensor_offset, EXT_AFTER_SEP, start, NULL, 0, NULL, NULL};
+const ext_t ext_sensor_offset = {&model_sensor_offset, EXT_AFTER_SEP, start, NULL, 0, NULL, NULL, 0};

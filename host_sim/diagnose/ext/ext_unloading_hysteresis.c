@@ -26,4 +26,4 @@ static int start(int i, double mass_kg, double dmax_m, double *ext)
     return 3;
 }
 
-const ext_t ext_unloading_hysteresis = {&model_unloading_hysteresis, EXT_AFTER_MC, start, NULL, 0, NULL, NULL};
+const ext_t ext_unloading_hysteresis = {&model_unloading_hysteresis, EXT_AFTER_MC, start, NULL, 0, NULL, NULL, 0};

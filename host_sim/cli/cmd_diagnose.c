@@ -12,17 +12,19 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include "cli/channels.h"
 #include "cli/cli.h"
 #include "cli/cmd.h"
 #include "diagnose/diagnose.h"
 #include "diagnose/ext/ext_restraint_slack.h"
+#include "fit/world.h"
 #include "models/model_file.h"
 #include "report/svg.h"
 
 static int usage(void)
 {
     fprintf(stderr, "usage: crashsim diagnose FILE [--json] [--report DIR] [--out DIR] "
-                    "[--occupant FILE [--occupant-kg KG]] [--start MODEL]\n" CLI_RECORD_USAGE);
+                    "[--occupant FILE [--occupant-kg KG]] [--start MODEL] [--validate SEL,...]\n" CLI_RECORD_USAGE);
     return 2;
 }
 
@@ -66,7 +68,8 @@ static void json_params(const diag_cand_t *c)
     printf("}");
 }
 
-static void print_json(const diag_result_t *r)
+static void print_json(const diag_result_t *r, const cli_val_t *v, const val_fig_t *vf, const val_fig_t *vb,
+                       const char *outside)
 {
     printf("{\n  \"finding\": ");
     json_str(r->finding);
@@ -129,6 +132,10 @@ static void print_json(const diag_result_t *r)
     json_fit("fit_before", &r->before);
     printf(",\n");
     json_fit("fit_after", &r->after);
+    printf(",\n  \"outside\": ");
+    if (*outside) json_str(outside);
+    else printf("null");
+    if (v->n) cli_val_print_json(v, vf, vb);
     printf("\n}\n");
 }
 
@@ -182,7 +189,7 @@ static int write_models(const char *dir, const diag_result_t *r, char *err, size
 
 int cmd_diagnose(int argc, char **argv)
 {
-    const char *file = NULL, *report = NULL, *out = NULL, *occupant = NULL, *start = NULL;
+    const char *file = NULL, *report = NULL, *out = NULL, *occupant = NULL, *start = NULL, *validate = NULL;
     double occ_kg = OCC_DEFAULT_KG;
     int json = 0;
     rec_opts_t ro = {0};
@@ -199,6 +206,7 @@ int cmd_diagnose(int argc, char **argv)
         else if (!strcmp(a, "--out") && i + 1 < argc) out = argv[++i];
         else if (!strcmp(a, "--occupant") && i + 1 < argc) occupant = argv[++i];
         else if (!strcmp(a, "--start") && i + 1 < argc) start = argv[++i];
+        else if (!strcmp(a, "--validate") && i + 1 < argc) validate = argv[++i];
         else if (a[0] == '-' && a[1]) return usage();
         else if (!file) file = a;
         else return usage();
@@ -212,11 +220,27 @@ int cmd_diagnose(int argc, char **argv)
         return 1;
     }
     record_t rec;
-    if (cli_read("diagnose", &rec, file, &ro)) return 1;
+    if (cli_read_vehicle("diagnose", &rec, file, &ro)) return 1;
+    double mass = rec.mass_kg, v0 = rec.v0_kmh;
+    char vtv[320], outside[320] = "";
+    int is_vtv = diag_vtv_record(&rec, &mass, &v0, vtv, sizeof vtv);
+    if (is_vtv && validate) {
+        fprintf(stderr, "crashsim diagnose: --validate: a vehicle-to-vehicle record is diagnosed on the approach of "
+                        "the two, not a channel of either\n");
+        record_free(&rec);
+        return 2;
+    }
+    rec_setup_t setup = rec.setup;
     diag_pulse_t p;
-    int rc = diag_pulse_make(&p, &rec, rec.mass_kg, rec.v0_kmh, err, sizeof err);
+    int rc = diag_pulse_make(&p, &rec, mass, v0, err, sizeof err);
     record_free(&rec);
     if (rc) { fprintf(stderr, "crashsim diagnose: %s\n", err); return 1; }
+    pulse_t win = {.n = p.n, .dt_s = p.dt_s, .a_g = p.a_g, .v_ms = p.v_ms, .x_m = p.x_m, .v0_ms = p.v0_ms,
+                   .t_end_s = (double)(p.n - 1) * p.dt_s};
+    fit_world(&win, &setup, outside, sizeof outside);
+    cli_val_t val = {0};
+    val_fig_t vf[CLI_MAX_VALIDATE], vb[CLI_MAX_VALIDATE];
+    if (cli_val_read("diagnose", &val, file, validate, &win)) { diag_pulse_free(&p); return 1; }
     if (occupant) {
         record_t occ;
         if (cli_read("diagnose", &occ, occupant, &occupant_channel)) { diag_pulse_free(&p); return 1; }
@@ -233,15 +257,27 @@ int cmd_diagnose(int argc, char **argv)
     if (diagnose(&p, &r)) {
         fprintf(stderr, "crashsim diagnose: %s: the base model could not be fitted\n", file);
         diag_pulse_free(&p);
+        cli_val_free(&val);
         return 1;
     }
     rc = 0;
+    if (*outside) diag_world(&r, &p, outside);
+    if (is_vtv) diag_explain_first(&r, vtv);
+    if (cli_val_run(&val, &r.augmented, &r.base, 1, vf, vb, NULL)) {
+        snprintf(err, sizeof err, "the validation's prediction failed");
+        rc = 1;
+    }
+    for (int k = 0; !rc && k < val.n; k++) diag_note_validation(&r, val.ch[k].name, vf[k].sg_c, vb[k].sg_c);
     if (out && write_models(out, &r, err, sizeof err)) rc = 1;
     if (!rc && report && svg_report(report, file, &p, &r, err, sizeof err)) rc = 1;
     if (rc) fprintf(stderr, "crashsim diagnose: %s\n", err);
-    else if (json) print_json(&r);
-    else print_text(&r);
+    else if (json) print_json(&r, &val, vf, vb, outside);
+    else {
+        print_text(&r);
+        cli_val_print_text(&val, vf, vb, "augmented");
+    }
     diag_result_free(&r);
     diag_pulse_free(&p);
+    cli_val_free(&val);
     return rc;
 }

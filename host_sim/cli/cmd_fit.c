@@ -18,6 +18,8 @@
 #include "cli/cmd.h"
 #include "diagnose/ext.h"
 #include "fit/fit.h"
+#include "fit/world.h"
+#include "io/json_out.h"
 #include "models/model_file.h"
 
 static int usage(void)
@@ -284,6 +286,9 @@ int cmd_fit(int argc, char **argv)
         fprintf(stderr, "crashsim fit: %s: %s\n", file, err);
         goto done;
     }
+    char outside[320], bounds[512];
+    int is_out = fit_world(&pul[0], &rec[0].setup, outside, sizeof outside);
+    int n_bound = fit_on_bounds_text(&o, &res.model, bounds, sizeof bounds);
     if (out) {
         char comment[1024];
         snprintf(comment, sizeof comment,
@@ -310,7 +315,13 @@ int cmd_fit(int argc, char **argv)
             printf("}");
         }
         if (val.n) cli_val_print_json(&val, vf, base.kind ? vb : NULL);
-        printf("}\n");
+        printf(", \"outside\": ");
+        if (is_out) json_put_str(stdout, outside);
+        else printf("null");
+        printf(", \"on_bounds\": [");
+        for (int j = 0, idx[64], nb = fit_on_bounds(&o, &res.model, idx, 64); j < nb; j++)
+            printf("%s\"%s\"", j ? ", " : "", kind->params[idx[j]].name);
+        printf("]}\n");
     } else {
         char setup[400];
         printf("%s fitted to %s (%s), %s, %ld evaluations in %.3f s\nset-up: %s\n", kind->name, file, pul[0].name,
@@ -324,6 +335,8 @@ int cmd_fit(int argc, char **argv)
                    m->rmse_disp_cm, m->mae_accel_g, m->sg_m, m->sg_p, m->sg_c, m->anova_mean, m->anova_std);
         }
         cli_val_print_text(&val, vf, base.kind ? vb : NULL, kind->name);
+        if (is_out) printf("outside the model's world: %s\n", outside);
+        if (n_bound) printf("on a bound: %s: the model does not describe the record\n", bounds);
         if (out) printf("wrote %s\n", out);
     }
     rc = 0;

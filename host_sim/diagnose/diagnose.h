@@ -304,4 +304,28 @@ void diag_result_free(diag_result_t *res);
  * "". The text is in buf (len bytes). */
 const char *diag_cand_note(const diag_cand_t *c, char *buf, size_t len);
 
+/* ---- the set-up and the models' world (diagnose_setup.c) ---------------- */
+
+/* A vehicle-to-vehicle record (set-up test vehicle, the other's mass known)
+ * as the effective-mass model sees it (models/model_vtv.c, thesis
+ * E.8-E.24): the approach alpha of the two, alpha'' = a_bullet (M1 + M2) /
+ * M2, from the closing speed v0 + the other's, mass Me = M1 M2 / (M1 + M2):
+ * the base pwlpm on it is the vtv model. Scales r's channel in place and
+ * sets *mass_kg, *v0_kmh; note says so. 1 when done, 0 when r is no such
+ * record (nothing changed, note ""). */
+int diag_vtv_record(record_t *r, double *mass_kg, double *v0_kmh, char *note, size_t n);
+
+/* The record is outside the models' world (fit/world.h, why): the
+ * explanation says so first, and a finding that makes the velocity or the
+ * crush fit worse is withdrawn (the finding `unexplained`, the augmented
+ * model the base). */
+void diag_world(diag_result_t *r, const diag_pulse_t *p, const char *why);
+
+/* Put text first in the explanation ("TEXT; the rest"). */
+void diag_explain_first(diag_result_t *r, const char *text);
+
+/* The finding's augmented model predicts a channel the fit did not see
+ * worse than the base (Sprague-Geers C, fractions): its sentence says so. */
+void diag_note_validation(diag_result_t *r, const char *channel, double c_aug, double c_base);
+
 #endif

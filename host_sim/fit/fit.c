@@ -174,6 +174,18 @@ int fit_curves(const model_t *m, const pulse_t *p, int mass, double sign, int su
     return 0;
 }
 
+void fit_param_box(const fit_opts_t *o, int i, double *lo, double *hi)
+{
+    const model_kind_t *k = o->model.kind;
+    const model_param_t *q = &k->params[i];
+    int icm = model_param_index(k, "cm_m"), ivc = model_param_index(k, "vcal_kmh");
+    *lo = q->lo, *hi = q->hi;
+    if (icm >= 0 && (!strcmp(q->name, "x1_m") || !strcmp(q->name, "x2_m"))) *hi = fmin(*hi, 0.995 * o->model.p[icm]);
+    if (ivc >= 0 && (!strcmp(q->name, "v1_ms") || !strcmp(q->name, "v2_ms"))) *hi = fmin(*hi, 0.995 * o->model.p[ivc] / 3.6);
+    if (o->lo) *lo = fmax(*lo, o->lo[i]);
+    if (o->hi) *hi = fmin(*hi, o->hi[i]);
+}
+
 /* Free parameters, their search box and the comparison setup. */
 static int setup(ctx_t *c, const fit_opts_t *o, char *err, size_t errlen)
 {
@@ -182,18 +194,14 @@ static int setup(ctx_t *c, const fit_opts_t *o, char *err, size_t errlen)
     c->k = o->model.kind;
     if (!c->k) { snprintf(err, errlen, "fit: no model kind"); return -1; }
     memcpy(c->p, o->model.p, sizeof(double) * (size_t)c->k->n_params);
-    int icm = model_param_index(c->k, "cm_m"), ivc = model_param_index(c->k, "vcal_kmh");
     for (int i = 0; i < c->k->n_params; i++) {
         const model_param_t *q = &c->k->params[i];
         int free_ = o->free_mask ? (int)(o->free_mask >> i & 1) : !(q->flags & MP_INPUT);
         if (!free_) continue;
         if (c->nf == OPT_MAX_N) { snprintf(err, errlen, "fit: more than %d free parameters", OPT_MAX_N); return -1; }
-        double lo = q->lo, hi = q->hi;
+        double lo, hi;
         const char *nm = q->name;
-        if (icm >= 0 && (!strcmp(nm, "x1_m") || !strcmp(nm, "x2_m"))) hi = fmin(hi, 0.995 * c->p[icm]);
-        if (ivc >= 0 && (!strcmp(nm, "v1_ms") || !strcmp(nm, "v2_ms"))) hi = fmin(hi, 0.995 * c->p[ivc] / 3.6);
-        if (o->lo) lo = fmax(lo, o->lo[i]);
-        if (o->hi) hi = fmin(hi, o->hi[i]);
+        fit_param_box(o, i, &lo, &hi);
         if (!(lo < hi)) { snprintf(err, errlen, "fit: %s has an empty range [%g, %g]", nm, lo, hi); return -1; }
         int lg = (q->flags & MP_LOG) && lo > 0;
         c->idx[c->nf] = i;

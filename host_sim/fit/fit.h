@@ -94,6 +94,10 @@ int fit_run(const fit_opts_t *opts, fit_result_t *res, char *err, size_t errlen)
 int fit_curves(const model_t *m, const pulse_t *p, int mass, double sign, int substeps,
                double *a_g, double *v_ms, double *x_m);
 
+/* The search box of parameter i of o's kind (fit.h: the kind's range,
+ * the knots below their top, o->lo and o->hi), in parameter units. */
+void fit_param_box(const fit_opts_t *o, int i, double *lo, double *hi);
+
 /* The method named "default", "ga", "de", "cmaes", "nm", "lm"; -1 if none. */
 int fit_method(const char *name);
 

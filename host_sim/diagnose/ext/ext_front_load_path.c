@@ -45,15 +45,15 @@
 static const model_param_t params[] = {
     MODEL_PWLPM_PARAMS,
     {"front_share", 0.02, 0.6, MP_INPUT},
-    {"front_gap_m", 0, 1.5, 0},
+    {"front_gap_m", 0, 1.5, MP_LIMIT_LO},
     {"front_k", 1e4, 1e8, MP_LOG},
-    {"block_gap_m", 0, 1, 0},
+    {"block_gap_m", 0, 1, MP_LIMIT_LO},
     {"block_k", 1e4, 1e8, MP_LOG},
     {"block_c", 10, 1e6, MP_LOG},
     {"front_unload", 1.01, 50, MP_LOG},
     {"mount_k", 1e3, 1e8, MP_LOG},
     {"mount_c", 10, 1e6, MP_LOG},
-    {"firewall_gap_m", 0, 1.5, 0},
+    {"firewall_gap_m", 0, 1.5, MP_LIMIT_LO},
     {"firewall_k", 1e4, 1e8, MP_LOG},
 };
 enum { SHARE, FRONT_GAP, FRONT_K, BLOCK_GAP, BLOCK_K, BLOCK_C, UNLOAD, MOUNT_K, MOUNT_C, FW_GAP, FW_K, N_OWN };

@@ -1,6 +1,7 @@
 # crashsim - build, test, run. `make` builds the host tools; `make test` runs
 # everything (unit tests, CLI tests, the emulated firmware); `make run` replays
-# the shipped NHTSA recording through the firmware core.
+# the shipped NHTSA recording through the firmware core; `make install
+# PREFIX=DIR` installs the tools and the man page.
 #
 # The firmware core (firmware/*.c) is built twice from the same sources:
 #   build/64  double  (-DCS_REAL_DOUBLE)  host analysis: build/crashsim
@@ -36,8 +37,8 @@ LIB64 := $(BUILD)/libcs64.a
 LIB32 := $(BUILD)/libcs32.a
 TESTS := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 
-.PHONY: all test run bench clean
-all: $(BUILD)/crashsim $(BUILD)/crashsim-f32 $(TESTS)
+.PHONY: all test run bench clean install
+all: $(BUILD)/crashsim $(BUILD)/crashsim-f32 $(BUILD)/crashsim.1 $(TESTS)
 
 $(BUILD)/64/firmware/%.o: firmware/%.c
 	@mkdir -p $(@D)
@@ -61,6 +62,19 @@ $(BUILD)/crashsim: $(BUILD)/64/host_sim/crashsim.o $(LIB64)
 	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
 $(BUILD)/crashsim-f32: $(BUILD)/32/host_sim/crashsim.o $(LIB32)
 	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
+
+# The man page, with the version from its one place (host_sim/cli/version.h).
+VERSION := $(shell sed -n 's/^\#define CRASHSIM_VERSION "\(.*\)"/\1/p' host_sim/cli/version.h)
+$(BUILD)/crashsim.1: host_sim/cli/crashsim.1 host_sim/cli/version.h
+	@mkdir -p $(@D)
+	sed 's/@VERSION@/$(VERSION)/g' $< > $@
+
+# make install PREFIX=/opt/crashsim (default /usr/local; DESTDIR for staging)
+PREFIX ?= /usr/local
+install: $(BUILD)/crashsim $(BUILD)/crashsim-f32 $(BUILD)/crashsim.1
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1
+	install -m 755 $(BUILD)/crashsim $(BUILD)/crashsim-f32 $(DESTDIR)$(PREFIX)/bin/
+	install -m 644 $(BUILD)/crashsim.1 $(DESTDIR)$(PREFIX)/share/man/man1/
 
 # tests/GROUP/test_NAME.c links the double core; tests/GROUP/test_NAME_f32.c the float one.
 $(BUILD)/tests/%_f32: $(BUILD)/32/tests/%_f32.o $(LIB32)

@@ -14,17 +14,13 @@
 #include <string.h>
 #include <sys/stat.h>
 #include "cli/cmd.h"
+#include "cli/run.h"
+#include "io/out.h"
 #include "diagnose/diagnose.h"
 #include "diagnose/ext/ext_restraint_slack.h"
 #include "models/model_file.h"
-#include "report/svg.h"
-
-static int usage(void)
-{
-    fprintf(stderr, "usage: crashsim diagnose FILE [--mass KG] [--v0 KMH] [--json] [--report DIR] [--out DIR] "
-                    "[--occupant FILE [--occupant-kg KG]] [--start MODEL]\n");
-    return 2;
-}
+#include "report/report.h"
+#include "standards/severity.h"
 
 static void json_str(const char *s)
 {
@@ -159,15 +155,10 @@ static void print_text(const diag_result_t *r)
                m[i]->rmse_vel_kmh, m[i]->rmse_disp_cm, m[i]->sg_m, m[i]->sg_p, m[i]->sg_c);
 }
 
-static int make_dir(const char *d)
-{
-    return mkdir(d, 0777) == 0 || errno == EEXIST ? 0 : -1;
-}
-
 static int write_models(const char *dir, const diag_result_t *r, char *err, size_t errlen)
 {
     char path[1024], note[1200];
-    if (make_dir(dir)) { snprintf(err, errlen, "%s: cannot create directory", dir); return -1; }
+    if (out_dir_make(dir, err, errlen)) return -1;
     snprintf(path, sizeof path, "%s/base.model", dir);
     /* the restraint_slack model holds the occupant itself; every other one
      * was fitted with its load, which a model file does not carry */
@@ -183,44 +174,46 @@ static int write_models(const char *dir, const diag_result_t *r, char *err, size
 int cmd_diagnose(int argc, char **argv)
 {
     const char *file = NULL, *report = NULL, *out = NULL, *occupant = NULL, *start = NULL;
-    double mass = 0, v0 = 0, occ_kg = OCC_DEFAULT_KG;
+    double occ_kg = OCC_DEFAULT_KG;
     int json = 0;
-    for (int i = 0; i < argc; i++) {
-        const char *a = argv[i];
-        char *end;
-        if (!strcmp(a, "--json")) json = 1;
-        else if ((!strcmp(a, "--mass") || !strcmp(a, "--v0") || !strcmp(a, "--occupant-kg")) && i + 1 < argc) {
-            double v = strtod(argv[++i], &end);
-            if (*end || !(v > 0) || !isfinite(v)) {
-                fprintf(stderr, "crashsim diagnose: %s: '%s' is not a positive number\n", a, argv[i]);
-                return 2;
-            }
-            if (!strcmp(a, "--mass")) mass = v; else if (!strcmp(a, "--v0")) v0 = v; else occ_kg = v;
-        } else if (!strcmp(a, "--report") && i + 1 < argc) report = argv[++i];
-        else if (!strcmp(a, "--out") && i + 1 < argc) out = argv[++i];
-        else if (!strcmp(a, "--occupant") && i + 1 < argc) occupant = argv[++i];
-        else if (!strcmp(a, "--start") && i + 1 < argc) start = argv[++i];
-        else if (a[0] == '-' && a[1]) return usage();
-        else if (!file) file = a;
-        else return usage();
-    }
-    if (!file) return usage();
+    cli_rec_t ro = {0};
+    const cli_opt_t opts[] = {
+        CLI_FLAG("--json", &json, "the diagnosis as one JSON object instead of text"),
+        CLI_REPORT(&report),
+        CLI_PATH("--out", NULL, "DIR", &out, "none", "write base.model and augmented.model into DIR"),
+        CLI_PATH("--occupant", NULL, "FILE", &occupant, "none",
+                 "the occupant's channel (same rate and time base): restraint_slack is tested too"),
+        CLI_NUM("--occupant-kg", "KG", &occ_kg, 1, 1e4, "kg", NULL, "the occupant's mass"),
+        CLI_PATH("--start", NULL, "MODEL", &start, "none", "one more start for its kind's fit (a model file)"),
+        CLI_END};
+    const cli_opt_t rec_opts[] = {CLI_RECORD_OPTS(&ro), CLI_END};
+    const cli_cmd_t cmd = {"diagnose", "FILE [options]",
+                           "Fit the base model, locate the mismatch, test the catalogue, name the physics missing.",
+                           opts, 1, 1, &file, "Exit 0 whether or not something is found.\n", rec_opts};
+    int rc = cli_parse(&cmd, argc, argv);
+    if (rc != CLI_RUN) return rc;
+    double mass = ro.mass_kg, v0 = ro.v0_kmh;
 
-    char err[512];
+    char err[1024];
+    if ((out && out_dir_ready(out, err, sizeof err)) || (report && out_dir_ready(report, err, sizeof err)))
+        return cli_fail("diagnose", CS_EXIT_OUTPUT, err);
     model_t sm;
     if (start && (model_file_read(&sm, start, err, sizeof err) || diag_start_check(&sm, err, sizeof err))) {
         fprintf(stderr, "crashsim diagnose: %s\n", err);
-        return 1;
+        return CS_EXIT_INPUT;
     }
     record_t rec;
-    if (record_read(&rec, file, err, sizeof err)) {
-        fprintf(stderr, "crashsim diagnose: %s\n", err);
-        return 1;
-    }
+    if (cli_read_record("diagnose", &rec, file, NULL)) return CS_EXIT_INPUT;
     diag_pulse_t p;
-    int rc = diag_pulse_make(&p, &rec, mass > 0 ? mass : rec.mass_kg, v0 > 0 ? v0 : rec.v0_kmh, err, sizeof err);
-    record_free(&rec);
-    if (rc) { fprintf(stderr, "crashsim diagnose: %s\n", err); return 1; }
+    if (mass > 0) rec.mass_kg = mass;
+    if (v0 > 0) rec.v0_kmh = v0;
+    rc = diag_pulse_make(&p, &rec, rec.mass_kg, rec.v0_kmh, err, sizeof err);
+    sev_result_t sev;    /* the report reads the figures beside the diagnosis */
+    sev_opts_t so;
+    sev_opts_default(&so);
+    int have_sev = report && !rc && sev_compute(&sev, &rec, &so, err, sizeof err) == 0;
+    if (!report) record_free(&rec);
+    if (rc) { record_free(&rec); fprintf(stderr, "crashsim diagnose: %s\n", err); return CS_EXIT_INPUT; }
     if (occupant) {
         record_t occ;
         rc = record_read(&occ, occupant, err, sizeof err);
@@ -228,7 +221,12 @@ int cmd_diagnose(int argc, char **argv)
             rc = diag_occ_add(&p, &occ, occ_kg, err, sizeof err);
             record_free(&occ);
         }
-        if (rc) { fprintf(stderr, "crashsim diagnose: %s\n", err); diag_pulse_free(&p); return 1; }
+        if (rc) {
+            fprintf(stderr, "crashsim diagnose: %s\n", err);
+            diag_pulse_free(&p);
+            record_free(&rec);
+            return CS_EXIT_INPUT;
+        }
     }
     if (start) {
         sm.p[0] = p.mass_kg; /* the record's mass and speed */
@@ -239,15 +237,19 @@ int cmd_diagnose(int argc, char **argv)
     if (diagnose(&p, &r)) {
         fprintf(stderr, "crashsim diagnose: %s: the base model could not be fitted\n", file);
         diag_pulse_free(&p);
-        return 1;
+        record_free(&rec);
+        return CS_EXIT_INPUT;
     }
-    rc = 0;
-    if (out && write_models(out, &r, err, sizeof err)) rc = 1;
-    if (!rc && report && svg_report(report, file, &p, &r, err, sizeof err)) rc = 1;
+    rc = CS_EXIT_OK;
+    if (out && write_models(out, &r, err, sizeof err)) rc = CS_EXIT_OUTPUT;
+    rpt_id_t id = {file, &rec};
+    if (!rc && report && report_diagnose(report, &id, have_sev ? &sev : NULL, &p, &r, NULL, 0, err, sizeof err))
+        rc = CS_EXIT_OUTPUT;
     if (rc) fprintf(stderr, "crashsim diagnose: %s\n", err);
     else if (json) print_json(&r);
     else print_text(&r);
     diag_result_free(&r);
     diag_pulse_free(&p);
+    record_free(&rec);
     return rc;
 }

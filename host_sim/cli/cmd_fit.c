@@ -15,19 +15,11 @@
 #include <unistd.h>
 #include "cli/cli.h"
 #include "cli/cmd.h"
+#include "cli/run.h"
+#include "io/out.h"
+#include "report/report.h"
 #include "fit/fit.h"
 #include "models/model_file.h"
-
-static int usage(void)
-{
-    fprintf(stderr,
-            "usage: crashsim fit --model NAME FILE [--mass KG] [--v0 KMH] [-o MODEL] [--json]\n"
-            "         [--seed N] [--optimizer default|ga|de|cmaes|nm|lm] [--evals N]\n"
-            "         [--t-end S] [--cfc N] [--objective l2|l1] [--weights A,V,X]\n"
-            "         [--substeps N] [--nnls-seeds] [--set NAME=VALUE]...\n"
-            "         [--occupant FILE] [--target FILE [--target-mass KG] [--target-v0 KMH]]\n");
-    return 2;
-}
 
 typedef struct {
     int tty;
@@ -42,116 +34,116 @@ static void progress(void *pctx, const char *stage, long evals, double best)
     fprintf(stderr, "\rfit: %-5s %7ld evaluations, objective %-12.6g", stage, evals, best);
 }
 
-#define MAX_SET 32
-
 static const char *const mnames[] = {"default", "ga", "de", "cmaes", "nm", "lm"};
+
+/* --weights A,V,X: three numbers >= 0, not all zero (cli_opt_t parse). */
+static int parse_weights(const char *cmd, const char *opt, const char *val, void *dst)
+{
+    double *w = dst;
+    char *end;
+    const char *s = val;
+    for (int k = 0; k < 3; k++) {
+        errno = 0;
+        w[k] = strtod(s, &end);
+        if (end == s || errno || !isfinite(w[k]) || w[k] < 0 || (k < 2 && *end != ',') || (k == 2 && *end)) {
+            fprintf(stderr, "crashsim %s: %s: '%s' is not A,V,X (three numbers >= 0)\n", cmd, opt, val);
+            return -1;
+        }
+        s = end + 1;
+    }
+    if (w[0] + w[1] + w[2] == 0) {
+        fprintf(stderr, "crashsim %s: %s: all zero\n", cmd, opt);
+        return -1;
+    }
+    return 0;
+}
 
 int cmd_fit(int argc, char **argv)
 {
-    const char *kind_name = NULL, *file = NULL, *out = NULL, *occ = NULL, *tgt = NULL;
-    const char *set[MAX_SET];
-    int n_set = 0, json = 0;
-    double mass = 0, v0 = 0, seed = 1, evals = 0, t_end = 0, cfc = 60, substeps = 1;
-    double t_mass = 0, t_v0 = -1;
+    static const int classes[] = {60, 180, 600, 1000};
+    const char *kind_name = NULL, *file = NULL, *out = NULL, *occ = NULL, *tgt = NULL, *report = NULL;
+    cli_list_t sets = {0};
+    const char **set = sets.v;
+    int json = 0, method = FIT_DEFAULT, obj = 0, eq_seeds = 0, k_cfc = 0, substeps = 1;
+    double seed = 1, evals = 0, t_end = 0, t_mass = 0, t_v0 = -1;
     double w[3] = {1, 0, 0};
-    int method = FIT_DEFAULT, objective = FIT_AUTO, eq_seeds = 0;
-    for (int i = 0; i < argc; i++) {
-        const char *a = argv[i];
-        const char *val = i + 1 < argc ? argv[i + 1] : NULL;
-        int takes = 1;
-        if (!strcmp(a, "--json")) { json = 1; takes = 0; }
-        else if (!strcmp(a, "--nnls-seeds")) { eq_seeds = 1; takes = 0; }
-        else if (a[0] != '-' || !a[1]) {
-            if (file) { fprintf(stderr, "crashsim fit: more than one FILE ('%s')\n", a); return usage(); }
-            file = a;
-            takes = 0;
-        }
-        else if (!val) { fprintf(stderr, "crashsim fit: %s needs a value\n", a); return usage(); }
-        else if (!strcmp(a, "--model")) kind_name = val;
-        else if (!strcmp(a, "-o")) out = val;
-        else if (!strcmp(a, "--occupant")) occ = val;
-        else if (!strcmp(a, "--target")) tgt = val;
-        else if (!strcmp(a, "--mass")) { if (cli_number("fit", a, val, 1, 1e5, &mass)) return 2; }
-        else if (!strcmp(a, "--v0")) { if (cli_number("fit", a, val, 0.1, 300, &v0)) return 2; }
-        else if (!strcmp(a, "--target-mass")) { if (cli_number("fit", a, val, 1, 1e5, &t_mass)) return 2; }
-        else if (!strcmp(a, "--target-v0")) { if (cli_number("fit", a, val, 0, 300, &t_v0)) return 2; }
-        else if (!strcmp(a, "--seed")) { if (cli_number("fit", a, val, 0, 4294967295.0, &seed) || seed != floor(seed)) return 2; }
-        else if (!strcmp(a, "--evals")) { if (cli_number("fit", a, val, 10, 1e9, &evals)) return 2; }
-        else if (!strcmp(a, "--t-end")) { if (cli_number("fit", a, val, 1e-3, 100, &t_end)) return 2; }
-        else if (!strcmp(a, "--substeps")) { if (cli_number("fit", a, val, 1, 1000, &substeps) || substeps != floor(substeps)) return 2; }
-        else if (!strcmp(a, "--cfc")) {
-            if (cli_number("fit", a, val, 60, 1000, &cfc) || (cfc != 60 && cfc != 180 && cfc != 600 && cfc != 1000)) {
-                fprintf(stderr, "crashsim fit: --cfc: '%s' is not a class (60, 180, 600, 1000)\n", val);
-                return 2;
-            }
-        }
-        else if (!strcmp(a, "--optimizer")) {
-            method = fit_method(val);
-            if (method < 0) { fprintf(stderr, "crashsim fit: --optimizer: unknown method '%s'\n", val); return usage(); }
-        }
-        else if (!strcmp(a, "--objective")) {
-            if (!strcmp(val, "l2")) objective = FIT_L2;
-            else if (!strcmp(val, "l1")) objective = FIT_L1;
-            else { fprintf(stderr, "crashsim fit: --objective: '%s' is not l2 or l1\n", val); return usage(); }
-        }
-        else if (!strcmp(a, "--weights")) {
-            char *end;
-            const char *s = val;
-            for (int k = 0; k < 3; k++) {
-                errno = 0;
-                w[k] = strtod(s, &end);
-                if (end == s || errno || !isfinite(w[k]) || w[k] < 0 || (k < 2 && *end != ',') || (k == 2 && *end)) {
-                    fprintf(stderr, "crashsim fit: --weights: '%s' is not A,V,X (three numbers >= 0)\n", val);
-                    return 2;
-                }
-                s = end + 1;
-            }
-            if (w[0] + w[1] + w[2] == 0) { fprintf(stderr, "crashsim fit: --weights: all zero\n"); return 2; }
-        }
-        else if (!strcmp(a, "--set")) {
-            if (n_set == MAX_SET) { fprintf(stderr, "crashsim fit: more than %d --set\n", MAX_SET); return 2; }
-            set[n_set++] = val;
-        }
-        else { fprintf(stderr, "crashsim fit: unknown option '%s'\n", a); return usage(); }
-        i += takes;
+    cli_rec_t ro = {0};
+    const cli_opt_t opts[] = {
+        CLI_STR("--model", NULL, "NAME", &kind_name, "none: required", "the model kind to fit (pwlpm, msd1, ...)"),
+        CLI_PATH("--output", "-o", "MODEL", &out, "none", "write the fitted model file (- = standard output, then no summary)"),
+        CLI_FLAG("--json", &json, "the result as one JSON object instead of text"),
+        CLI_NUM("--seed", "N", &seed, 0, 4294967295.0, "-", NULL, "seed of the search (whole number)"),
+        CLI_WORD("--optimizer", "default|ga|de|cmaes|nm|lm", &method, "-",
+                 "default: equation-error seeds, differential evolution, Levenberg-Marquardt polish"),
+        CLI_NUM("--evals", "N", &evals, 10, 1e9, "evaluations", "1000 per free parameter", "budget of the search"),
+        CLI_NUM("--t-end", "S", &t_end, 1e-3, 100, "s", "shortly after the pulse", "end of the fitted window"),
+        CLI_WORD("--cfc", "60|180|600|1000", &k_cfc, "Hz", "filter class of the fitted channel"),
+        CLI_WORD("--objective", "auto|l2|l1", &obj, "-", "auto: l1 for ga, else l2 (squared residuals)"),
+        CLI_CALL("--weights", "A,V,X", w, parse_weights, "-", "1,0,0",
+                 "weights of acceleration, velocity and displacement residuals"),
+        CLI_INT("--substeps", "N", &substeps, 1, 1000, "-", NULL, "integration sub-steps per sample"),
+        CLI_FLAG("--nnls-seeds", &eq_seeds, "equation-error NNLS seeds for every start"),
+        CLI_LIST("--set", "NAME=VALUE", &sets, "fix a parameter or supply an input (repeatable)"),
+        CLI_PATH("--occupant", NULL, "FILE", &occ, "none", "the occupant's channel (kind occupant)"),
+        CLI_PATH("--target", NULL, "FILE", &tgt, "none", "the target vehicle's channel (kind vtv, head-on)"),
+        CLI_NUM("--target-mass", "KG", &t_mass, 1, 1e5, "kg", "the target record's", "the target's mass"),
+        CLI_NUM("--target-v0", "KMH", &t_v0, 0, 300, "km/h", "the target record's", "the target's speed"),
+        CLI_REPORT(&report),
+        CLI_END};
+    const cli_opt_t rec_opts[] = {CLI_RECORD_OPTS(&ro), CLI_END};
+    const cli_cmd_t cmd = {"fit", "--model NAME FILE [options]",
+                           "Calibrate a model kind to a recording and write the model file.", opts, 1, 1, &file,
+                           "CFC 60 (--cfc), pre-impact mean removed; deterministic per --seed. Progress goes to\n"
+                           "standard error when it is a terminal.\n", rec_opts};
+    int rc = cli_parse(&cmd, argc, argv);
+    if (rc != CLI_RUN) return rc;
+    int n_set = sets.n, objective = obj == 0 ? FIT_AUTO : obj == 1 ? FIT_L2 : FIT_L1;
+    double cfc = classes[k_cfc], mass = ro.mass_kg, v0 = ro.v0_kmh;
+    if (seed != floor(seed)) {
+        fprintf(stderr, "crashsim fit: --seed: '%.17g' is not a whole number\n", seed);
+        return CS_EXIT_USAGE;
     }
-    if (!kind_name || !file) { fprintf(stderr, "crashsim fit: need --model NAME and FILE\n"); return usage(); }
+    if (!kind_name) { fprintf(stderr, "crashsim fit: need --model NAME\n"); return cli_usage(&cmd); }
+    if (out && !strcmp(out, "-") && json) {
+        fprintf(stderr, "crashsim fit: -o - and --json both want standard output\n");
+        return cli_usage(&cmd);
+    }
     const model_kind_t *kind = model_kind(kind_name);
     if (!kind) {
         fprintf(stderr, "crashsim fit: --model: unknown kind '%s' (known:", kind_name);
         for (int i = 0; model_kind_at(i); i++) fprintf(stderr, " %s", model_kind_at(i)->name);
         fprintf(stderr, ")\n");
-        return 2;
+        return CS_EXIT_USAGE;
     }
     if (method == FIT_LM && objective == FIT_L1) {
         fprintf(stderr, "crashsim fit: --optimizer lm needs the l2 objective\n");
-        return 2;
+        return CS_EXIT_USAGE;
     }
     int is_occ = model_param_index(kind, "occupant_kg") >= 0, is_vtv = model_param_index(kind, "target_kmh") >= 0;
     if ((occ && !is_occ) || (tgt && !is_vtv)) {
         fprintf(stderr, "crashsim fit: %s takes no %s channel\n", kind->name, occ ? "--occupant" : "--target");
-        return 2;
+        return CS_EXIT_USAGE;
     }
     if ((is_occ && !occ) || (is_vtv && !tgt)) {
         fprintf(stderr, "crashsim fit: %s is fitted to two channels: give %s FILE\n", kind->name, is_occ ? "--occupant" : "--target");
-        return 2;
+        return CS_EXIT_USAGE;
     }
 
-    char err[512];
+    char err[1024];
+    if ((out && out_path_ready(out, err, sizeof err)) || (report && out_dir_ready(report, err, sizeof err)))
+        return cli_fail("fit", CS_EXIT_OUTPUT, err);
     record_t rec[2];
     pulse_t pul[2];
     memset(rec, 0, sizeof rec);
     memset(pul, 0, sizeof pul);
-    int rc = 1, n_ch = occ || tgt ? 2 : 1;
+    rc = CS_EXIT_INPUT;
+    int n_ch = occ || tgt ? 2 : 1;
     fit_opts_t o;
     fit_result_t res;
     memset(&o, 0, sizeof o);
     const char *files[2] = {file, occ ? occ : tgt};
     for (int c = 0; c < n_ch; c++)
-        if (record_read(&rec[c], files[c], err, sizeof err)) {
-            fprintf(stderr, "crashsim fit: %s\n", err);
-            goto done;
-        }
+        if (cli_read_record("fit", &rec[c], files[c], NULL)) goto done;
     pulse_opts_t po = {REC_AX, (int)cfc, t_end, v0, 0, mass};
     if (pulse_prepare(&pul[0], &rec[0], &po, err, sizeof err)) {
         fprintf(stderr, "crashsim fit: %s: %s\n", file, err);
@@ -206,7 +198,7 @@ int cmd_fit(int argc, char **argv)
         size_t len = eq ? (size_t)(eq - set[s]) : 0;
         if (!eq || len == 0 || len >= sizeof name) {
             fprintf(stderr, "crashsim fit: --set: '%s' is not NAME=VALUE\n", set[s]);
-            rc = 2;
+            rc = CS_EXIT_USAGE;
             goto done;
         }
         memcpy(name, set[s], len);
@@ -214,11 +206,11 @@ int cmd_fit(int argc, char **argv)
         int ix = model_param_index(kind, name);
         if (ix < 0) {
             fprintf(stderr, "crashsim fit: --set: %s has no parameter '%s'\n", kind->name, name);
-            rc = 2;
+            rc = CS_EXIT_USAGE;
             goto done;
         }
         double v;
-        if (cli_number("fit", "--set", eq + 1, -1e300, 1e300, &v)) { rc = 2; goto done; }
+        if (cli_number("fit", "--set", eq + 1, -1e300, 1e300, &v)) { rc = CS_EXIT_USAGE; goto done; }
         o.model.p[ix] = v;
         set[s] = kind->params[ix].name; /* remember which one */
     }
@@ -229,7 +221,7 @@ int cmd_fit(int argc, char **argv)
         else if (isnan(o.model.p[i])) {
             fprintf(stderr, "crashsim fit: %s: input %s unknown (give --set %s=VALUE)\n", kind->name,
                     kind->params[i].name, kind->params[i].name);
-            rc = 2;
+            rc = CS_EXIT_USAGE;
             goto done;
         }
     }
@@ -237,7 +229,7 @@ int cmd_fit(int argc, char **argv)
         if (isnan(o.model.p[i])) o.model.p[i] = kind->params[i].lo; /* free: the search sets it */
     if (o.free_mask == 0) {
         fprintf(stderr, "crashsim fit: every parameter of %s is fixed\n", kind->name);
-        rc = 2;
+        rc = CS_EXIT_USAGE;
         goto done;
     }
     o.ch[0] = &pul[0];
@@ -265,11 +257,18 @@ int cmd_fit(int argc, char **argv)
                  file, pul[0].name, pul[0].t_end_s, (int)cfc, mnames[method],
                  (unsigned long long)o.seed, res.metrics[0].rmse_accel_g, res.evals);
         if (model_file_write(out, &res.model, comment, err, sizeof err)) {
-            fprintf(stderr, "crashsim fit: %s\n", err);
+            rc = cli_fail("fit", CS_EXIT_OUTPUT, err);
             goto done;
         }
     }
-    if (json) {
+    rpt_id_t id = {file, &rec[0]};
+    if (report && report_fit(report, &id, &pul[0], &res, o.free_mask, err, sizeof err)) {
+        rc = cli_fail("fit", CS_EXIT_OUTPUT, err);
+        goto done;
+    }
+    if (out && !strcmp(out, "-")) {
+        /* the model is the output */
+    } else if (json) {
         printf("{\"model\": \"%s\", \"optimizer\": \"%s\", \"seed\": %llu, \"params\": {", kind->name,
                mnames[method], (unsigned long long)o.seed);
         for (int i = 0; i < kind->n_params; i++) printf("%s\"%s\": %.10g", i ? ", " : "", kind->params[i].name, res.model.p[i]);
@@ -297,7 +296,7 @@ int cmd_fit(int argc, char **argv)
         }
         if (out) printf("wrote %s\n", out);
     }
-    rc = 0;
+    rc = CS_EXIT_OK;
 done:
     for (int c = 0; c < 2; c++) {
         pulse_free(&pul[c]);

@@ -8,21 +8,27 @@
 #include <stdlib.h>
 #include <string.h>
 #include "cli/cmd.h"
+#include "cli/run.h"
+#include "io/json_out.h"
+#include "io/out.h"
+#include "report/report.h"
 #include "models/model_file.h"
 #include "models/sim.h"
 
 #define MAX_SPEEDS 64
 
-static int usage(void)
-{
-    fprintf(stderr, "usage: crashsim predict MODEL --v0 KMH[,KMH...] [--json]\n");
-    return 2;
-}
+typedef struct {
+    int n;
+    double v[MAX_SPEEDS];
+} speeds_t;
 
-/* Comma-separated speeds in (0, 300] km/h. Returns their count or -1. */
-static int parse_speeds(const char *s, double *v)
+/* --v0: comma-separated speeds in (0, 300] km/h (cli_opt_t parse). */
+static int parse_speeds(const char *cmd, const char *opt, const char *s, void *dst)
 {
+    speeds_t *sp = dst;
+    double *v = sp->v;
     int n = 0;
+    (void)cmd, (void)opt;
     while (*s) {
         char *end;
         errno = 0;
@@ -38,7 +44,12 @@ static int parse_speeds(const char *s, double *v)
             return -1;
         }
     }
-    return n;
+    if (n == 0) {
+        fprintf(stderr, "crashsim predict: --v0: no speeds\n");
+        return -1;
+    }
+    sp->n = n;
+    return CS_EXIT_OK;
 }
 
 typedef struct {
@@ -48,31 +59,33 @@ typedef struct {
 
 int cmd_predict(int argc, char **argv)
 {
-    const char *path = NULL, *list = NULL;
-    int json = 0, n = 0;
-    double v[MAX_SPEEDS];
+    const char *path = NULL, *report = NULL;
+    int json = 0, n;
+    static speeds_t sp;
     static row_t rows[MAX_SPEEDS];
     model_t m;
-    char err[512];
-
-    for (int i = 0; i < argc; i++) {
-        if (!strcmp(argv[i], "--json")) json = 1;
-        else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) { usage(); return 0; }
-        else if (i + 1 < argc && !strcmp(argv[i], "--v0")) list = argv[++i];
-        else if (argv[i][0] == '-' || path) {
-            fprintf(stderr, "crashsim predict: unexpected argument '%s'\n", argv[i]);
-            return usage();
-        } else path = argv[i];
+    char err[1024];
+    const cli_opt_t opts[] = {
+        CLI_CALL("--v0", "KMH[,KMH...]", &sp, parse_speeds, "km/h", "none: required",
+                 "impact speeds, comma-separated (at most 64, each in (0, 300])"),
+        CLI_FLAG("--json", &json, "one JSON object instead of the table"),
+        CLI_REPORT(&report),
+        CLI_END};
+    const cli_cmd_t cmd = {"predict", "MODEL --v0 KMH[,KMH...] [options]",
+                           "A model's maximum crush, its time and the ASI at each impact speed.", opts, 1, 1, &path,
+                           "Uses F.6 (curves continued beyond the knots, clamped at 0) unless the model file\n"
+                           "says extrapolate = 0.\n", NULL};
+    sp.n = 0;
+    int rc = cli_parse(&cmd, argc, argv);
+    if (rc != CLI_RUN) return rc;
+    if (sp.n == 0) {
+        fprintf(stderr, "crashsim predict: --v0 KMH[,KMH...] is required\n");
+        return cli_usage(&cmd);
     }
-    if (!path || !list) return usage();
-    if ((n = parse_speeds(list, v)) <= 0) {
-        if (n == 0) fprintf(stderr, "crashsim predict: --v0: no speeds\n");
-        return 2;
-    }
-    if (model_file_read(&m, path, err, sizeof err)) {
-        fprintf(stderr, "crashsim: %s\n", err);
-        return 1;
-    }
+    n = sp.n;
+    const double *v = sp.v;
+    if (report && out_dir_ready(report, err, sizeof err)) return cli_fail("predict", CS_EXIT_OUTPUT, err);
+    if (model_file_read(&m, path, err, sizeof err)) return cli_fail("predict", CS_EXIT_INPUT, err);
     int ix = model_param_index(m.kind, "extrapolate");
     if (ix >= 0 && m.p[ix] == -1) m.p[ix] = 1;      /* auto -> F.6 */
     for (int k = 0; k < n; k++) {
@@ -80,13 +93,21 @@ int cmd_predict(int argc, char **argv)
         sim_opts_t o = sim_opts_default();
         rows[k].v0_kmh = v[k];
         if (model_set_v0(&m, v[k])) {
-            fprintf(stderr, "crashsim: %s: model %s has no v0_kmh\n", path, m.kind->name);
-            return 1;
+            fprintf(stderr, "crashsim predict: %s: model %s has no v0_kmh\n", path, m.kind->name);
+            return CS_EXIT_INPUT;
         }
         if (model_build(&m, &sys, err, sizeof err) || sim_run(&sys, &o, &rows[k].r, err, sizeof err)) {
-            fprintf(stderr, "crashsim: %s at %g km/h: %s\n", path, v[k], err);
+            fprintf(stderr, "crashsim predict: %s at %g km/h: %s\n", path, v[k], err);
             for (int j = 0; j < k; j++) sim_free(&rows[j].r);
-            return 1;
+            return CS_EXIT_INPUT;
+        }
+    }
+    if (report) {
+        const sim_result_t *rr[MAX_SPEEDS];
+        for (int k = 0; k < n; k++) rr[k] = &rows[k].r;
+        if (report_predict(report, path, &m, n, v, rr, err, sizeof err)) {
+            for (int k = 0; k < n; k++) sim_free(&rows[k].r);
+            return cli_fail("predict", CS_EXIT_OUTPUT, err);
         }
     }
     if (json) {
@@ -94,12 +115,17 @@ int cmd_predict(int argc, char **argv)
                ix >= 0 && m.p[ix] == 0 ? "false" : "true");
         for (int k = 0; k < n; k++) {
             const sim_result_t *r = &rows[k].r;
-            printf("%s{\"v0_kmh\": %.9g, \"max_crush_m\": %.9g, \"t_max_crush_s\": %.9g, \"asi\": %.9g, \"masses\": [",
-                   k ? ", " : "", rows[k].v0_kmh, r->mass[0].max_crush_m, r->mass[0].t_max_crush_s, r->asi);
-            for (int i = 0; i < r->n_mass; i++)
-                printf("%s{\"name\": \"%s\", \"max_crush_m\": %.9g, \"t_max_crush_s\": %.9g, \"rebound_kmh\": %.9g}",
-                       i ? ", " : "", r->mass[i].name, r->mass[i].max_crush_m, r->mass[i].t_max_crush_s,
-                       r->mass[i].rebound_kmh);
+            printf("%s{\"v0_kmh\": %.9g, \"max_crush_m\": ", k ? ", " : "", rows[k].v0_kmh);
+            json_put_g(stdout, r->mass[0].max_crush_m, 9);
+            printf(", \"t_max_crush_s\": ");
+            json_put_g(stdout, r->mass[0].t_max_crush_s, 9);
+            printf(", \"asi\": ");
+            json_put_g(stdout, r->asi, 9);
+            printf(", \"masses\": [");
+            for (int i = 0; i < r->n_mass; i++) {
+                printf("%s", i ? ", " : "");
+                cli_mass_json(stdout, &r->mass[i]);
+            }
             printf("]}");
         }
         printf("]}\n");
@@ -113,5 +139,5 @@ int cmd_predict(int argc, char **argv)
                    rows[k].r.mass[0].t_max_crush_s, rows[k].r.asi);
     }
     for (int k = 0; k < n; k++) sim_free(&rows[k].r);
-    return 0;
+    return CS_EXIT_OK;
 }

@@ -2,73 +2,53 @@
  * [--model FILE]`: the firmware logger core run over a recording through the
  * host HAL; --model gives the logger a vehicle model to predict with
  * (firmware/predict.h; the report's `predictions`). */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "cli/cli.h"
 #include "cli/cmd.h"
+#include "cli/run.h"
+#include "io/out.h"
+#include "report/report.h"
 #include "host/hal_host.h"
 #include "replay/replay.h"
 #include "replay/predict_model.h"
 #include "replay/vs_standard.h"
-
-static int usage(void)
-{
-    fprintf(stderr, "usage: crashsim replay FILE [--json] [--mass KG] [--v0 KMH] [--realtime] [--model FILE] [--vs-standard]\n"
-                    "  FILE: CSV (time_s,accel_g[,ay_g,az_g]), NHTSA .EV5/.NNN, ISO-MME folder or .mme\n");
-    return 2;
-}
 
 /* --model: the logger predicts with this model (PREDICT HOOK) */
 static void set_model(logger_cfg_t *cfg, void *ctx) { cfg->model = ctx; }
 
 int cmd_replay(int argc, char **argv)
 {
-    const char *path = NULL, *model_path = NULL;
+    const char *path = NULL, *model_path = NULL, *report = NULL;
     int json = 0, realtime = 0, vs = 0;
-    double mass = -1, v0 = -1;
-    for (int i = 0; i < argc; i++) {
-        if (!strcmp(argv[i], "--json")) json = 1;
-        else if (!strcmp(argv[i], "--realtime")) realtime = 1;
-        else if (!strcmp(argv[i], "--vs-standard")) vs = 1;   /* host_sim/vs_standard.h */
-        else if (!strcmp(argv[i], "--model")) {
-            if (i + 1 >= argc) { fprintf(stderr, "crashsim replay: --model needs a model file\n"); return 2; }
-            model_path = argv[++i];
-        }
-        else if (!strcmp(argv[i], "--mass")) {
-            if (cli_number("replay", "--mass", i + 1 < argc ? argv[++i] : NULL, 1, 1e6, &mass)) return 2;
-        } else if (!strcmp(argv[i], "--v0")) {
-            if (cli_number("replay", "--v0", i + 1 < argc ? argv[++i] : NULL, 0.1, 400, &v0)) return 2;
-        } else if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
-            usage();
-            return 0;
-        } else if (argv[i][0] == '-' && argv[i][1]) {
-            fprintf(stderr, "crashsim replay: unknown option '%s'\n", argv[i]);
-            return usage();
-        } else if (path) {
-            fprintf(stderr, "crashsim replay: one FILE only ('%s' and '%s')\n", path, argv[i]);
-            return usage();
-        } else {
-            path = argv[i];
-        }
-    }
-    if (!path) return usage();
+    cli_rec_t ro = {0};
+    const cli_opt_t opts[] = {
+        CLI_FLAG("--json", &json, "the report as one JSON line (keys in hal/report.h) instead of text"),
+        CLI_FLAG("--realtime", &realtime, "pace the samples at the recording's rate"),
+        CLI_PATH("--model", NULL, "FILE", &model_path, "none",
+                 "a vehicle model file the logger predicts crush, its time and ASI with"),
+        CLI_FLAG("--vs-standard", &vs, "the logger's figures beside the offline standard's"),
+        CLI_REPORT(&report),
+        CLI_END};
+    const cli_opt_t rec_opts[] = {CLI_RECORD_OPTS(&ro), CLI_END};
+    const cli_cmd_t cmd = {"replay", "FILE [options]",
+                           "Run the firmware logger core over a recording through the host HAL.", opts, 1, 1, &path,
+                           "FILE: CSV (time_s,accel_g[,ay_g,az_g]), NHTSA .EV5/.NNN, ISO-MME folder or .mme\n",
+                           rec_opts};
+    int rc = cli_parse(&cmd, argc, argv);
+    if (rc != CLI_RUN) return rc;
 
     record_t rec;
-    char err[512];
+    char err[1024];
+    if (report && out_dir_ready(report, err, sizeof err)) return cli_fail("replay", CS_EXIT_OUTPUT, err);
     static lpm_model_t model;
     if (model_path && predict_model_load(model_path, &model, err, sizeof err) != 0) {
-        fprintf(stderr, "crashsim replay: %s\n", err);
-        return 1;
+        return cli_fail("replay", CS_EXIT_INPUT, err);
     }
-    if (record_read(&rec, path, err, sizeof err) != 0) {
-        fprintf(stderr, "crashsim replay: %s\n", err);
-        return 1;
-    }
-    if (mass > 0) rec.mass_kg = mass;
-    if (v0 > 0) rec.v0_kmh = v0;
+    if (cli_read_record("replay", &rec, path, &ro) != 0) return CS_EXIT_INPUT;
     if (vs) {
-        int rc = vs_standard_cmd(&rec, json);
+        rc = vs_standard_cmd(&rec, json);
         record_free(&rec);
         return rc;
     }
@@ -88,6 +68,18 @@ int cmd_replay(int argc, char **argv)
         fprintf(stderr, "crashsim replay: report longer than %zu bytes\n", sizeof out);
         record_free(&rec);
         return 1;
+    }
+    if (report) {
+        const logger_report_t *g = &res.report;
+        rpt_logger_t lg = {g->triggered, g->trigger_time_s, g->asi, g->asi_time_s, g->delta_v_kmh,
+                           g->crush_known ? g->max_crush_m : NAN, g->crush_known ? g->t_max_crush_s : NAN,
+                           g->crush_known && g->separated ? g->rebound_kmh : NAN, g->peak_g, g->t_peak_s,
+                           g->asi_class, g->faults, g->event_faults};
+        rpt_id_t id = {path, &rec};
+        if (report_replay(report, &id, &lg, err, sizeof err)) {
+            record_free(&rec);
+            return cli_fail("replay", CS_EXIT_OUTPUT, err);
+        }
     }
     fputs(out, stdout);
     if (!json) {

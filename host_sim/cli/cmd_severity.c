@@ -7,59 +7,17 @@
 #include <stdlib.h>
 #include <string.h>
 #include "cli/cmd.h"
+#include "cli/run.h"
 #include "io/record.h"
 #include "io/json_out.h"
+#include "io/out.h"
+#include "report/report.h"
 #include "standards/severity.h"
-
-static int usage(void)
-{
-    fprintf(stderr, "usage: crashsim severity FILE [--json] [--asi-method 1998|2010] [--v0 KMH] [--no-zero]\n");
-    return 2;
-}
-
-typedef struct {
-    const char *key;
-    const sev_fig_t *fig;
-    const char *unit;
-    int cfc;
-} row_t;
-
-static int rows(const sev_result_t *s, row_t *out)
-{
-    row_t r[] = {
-        {"asi", &s->asi, "", s->cfc_asi},
-        {"asi_time_s", &s->asi_time_s, "s", s->cfc_asi},
-        {"asi_end_s", &s->asi_end_s, "s", s->cfc_asi},
-        {"thiv_kmh", &s->thiv_kmh, "km/h", s->cfc_flail},
-        {"thiv_time_s", &s->thiv_time_s, "s", s->cfc_flail},
-        {"phd_g", &s->phd_g, "g", s->cfc_flail},
-        {"oiv_ms", &s->oiv_ms, "m/s", s->cfc_flail},
-        {"oiv_x_ms", &s->oiv_x_ms, "m/s", s->cfc_flail},
-        {"oiv_y_ms", &s->oiv_y_ms, "m/s", s->cfc_flail},
-        {"oiv_time_s", &s->oiv_time_s, "s", s->cfc_flail},
-        {"ora_g", &s->ora_g, "g", s->cfc_flail},
-        {"ora_x_g", &s->ora_x_g, "g", s->cfc_flail},
-        {"ora_y_g", &s->ora_y_g, "g", s->cfc_flail},
-        {"delta_v_kmh", &s->delta_v_kmh, "km/h", s->cfc_kin},
-        {"max_crush_m", &s->max_crush_m, "m", s->cfc_kin},
-        {"t_max_crush_s", &s->t_max_crush_s, "s", s->cfc_kin},
-        {"rebound_kmh", &s->rebound_kmh, "km/h", s->cfc_kin},
-        {"t_sep_s", &s->t_sep_s, "s", s->cfc_peak},
-        {"residual_crush_m", &s->residual_crush_m, "m", s->cfc_kin},
-        {"peak_g", &s->peak_g, "g", s->cfc_peak},
-        {"t_peak_s", &s->t_peak_s, "s", s->cfc_peak},
-        {"peak_cfc180_g", &s->peak180_g, "g", s->cfc_kin},
-        {"t_peak_cfc180_s", &s->t_peak180_s, "s", s->cfc_kin},
-    };
-    int n = (int)(sizeof r / sizeof r[0]);
-    memcpy(out, r, sizeof r);
-    return n;
-}
 
 static void print_json(const sev_result_t *s, const record_t *rec)
 {
-    row_t r[32];
-    int n = rows(s, r);
+    sev_row_t r[SEV_MAX_ROWS];
+    int n = sev_rows(s, r);
     printf("{\"file\": ");
     json_put_str(stdout, rec->name);
     printf(", \"asi_method\": %d", s->asi_method);
@@ -71,10 +29,16 @@ static void print_json(const sev_result_t *s, const record_t *rec)
             if (s->asi_class) json_put_str(stdout, s->asi_class); else printf("null");
         }
     }
+    printf(", \"asi_clamped\": %u", s->asi_clamped);
     printf(", \"v0_kmh\": ");
     json_put_num(stdout, s->v0_kmh > 0.0 ? s->v0_kmh : NAN);
-    printf(", \"offset_g\": [%.6g, %.6g, %.6g], \"offset_yaw_dps\": %.6g", s->offset[REC_AX], s->offset[REC_AY],
-           s->offset[REC_AZ], s->offset[REC_YAW]);
+    printf(", \"offset_g\": [");
+    for (int k = REC_AX; k <= REC_AZ; k++) {
+        printf("%s", k ? ", " : "");
+        json_put_num(stdout, s->offset[k]);
+    }
+    printf("], \"offset_yaw_dps\": ");
+    json_put_num(stdout, s->offset[REC_YAW]);
     printf(", \"cfc\": {\"asi\": %d, \"thiv\": %d, \"phd\": %d, \"oiv\": %d, \"ora\": %d, \"delta_v\": %d, "
            "\"crush\": %d, \"rebound\": %d, \"peak\": %d, \"separation\": %d}",
            s->cfc_asi, s->cfc_flail, s->cfc_flail, s->cfc_flail, s->cfc_flail, s->cfc_kin, s->cfc_kin,
@@ -95,8 +59,8 @@ static void print_json(const sev_result_t *s, const record_t *rec)
 
 static void print_text(const sev_result_t *s, const record_t *rec)
 {
-    row_t r[32];
-    int n = rows(s, r);
+    sev_row_t r[SEV_MAX_ROWS];
+    int n = sev_rows(s, r);
     printf("%s\n", rec->name);
     printf("  %-17s %s\n", "asi method", s->asi_method == 2010 ? "EN 1317-1:2010 (CFC 180 + 13 Hz phaseless Butterworth)"
                                                                  : "EN 1317-1:1998 (CFC 180 + 50 ms moving mean)");
@@ -106,6 +70,9 @@ static void print_text(const sev_result_t *s, const record_t *rec)
         else
             printf("  %-17s %-12.6g  (CFC %d)  %s\n", r[i].key, r[i].fig->v, r[i].cfc, r[i].unit);
         if (i == 0) printf("  %-17s %s\n", "asi_class", s->asi_class ? s->asi_class : "-");
+        if (i == 0 && s->asi_clamped)
+            printf("  %-17s %u samples saturated the 50 ms window (|a| beyond its range): ASI is a lower bound\n",
+                   "asi_clamped", s->asi_clamped);
     }
     if (s->v0_kmh > 0.0) printf("  %-17s %.6g km/h\n", "v0_kmh", s->v0_kmh);
     else printf("  %-17s -  (unknown: crush needs it)\n", "v0_kmh");
@@ -115,65 +82,41 @@ static void print_text(const sev_result_t *s, const record_t *rec)
 
 int cmd_severity(int argc, char **argv)
 {
-    const char *path = NULL;
-    int json = 0;
+    const char *path = NULL, *report = NULL;
+    int json = 0, method = 0;
+    cli_rec_t ro = {0};
     sev_opts_t o;
     sev_opts_default(&o);
-    for (int i = 0; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "--json")) {
-            json = 1;
-        } else if (!strcmp(a, "--no-zero")) {
-            o.no_zero = 1;
-        } else if (!strcmp(a, "--asi-method") || !strcmp(a, "--v0")) {
-            if (i + 1 >= argc) {
-                fprintf(stderr, "crashsim severity: %s needs a value\n", a);
-                return usage();
-            }
-            char *end;
-            double v = strtod(argv[++i], &end);
-            if (*end || end == argv[i] || !isfinite(v)) {
-                fprintf(stderr, "crashsim severity: %s '%s' is not a number\n", a, argv[i]);
-                return 2;
-            }
-            if (!strcmp(a, "--v0")) {
-                if (!(v > 0.0)) {
-                    fprintf(stderr, "crashsim severity: --v0 must be a positive speed in km/h\n");
-                    return 2;
-                }
-                o.v0_kmh = v;
-            } else {
-                if (v != 1998.0 && v != 2010.0) {
-                    fprintf(stderr, "crashsim severity: --asi-method must be 1998 or 2010\n");
-                    return 2;
-                }
-                o.asi_method = (int)v;
-            }
-        } else if (a[0] == '-' && a[1]) {
-            fprintf(stderr, "crashsim severity: unknown option '%s'\n", a);
-            return usage();
-        } else if (path) {
-            fprintf(stderr, "crashsim severity: one FILE only\n");
-            return usage();
-        } else {
-            path = a;
-        }
-    }
-    if (!path) return usage();
+    const cli_opt_t opts[] = {
+        CLI_FLAG("--json", &json, "one JSON object on standard output instead of text"),
+        CLI_WORD("--asi-method", "1998|2010", &method, "-",
+                 "ASI filter: 1998 the 50 ms moving mean, 2010 the 13 Hz phaseless Butterworth (EN 1317-1)"),
+        CLI_FLAG("--no-zero", &o.no_zero, "keep the channels' zero as recorded (no pre-impact mean taken off)"),
+        CLI_REPORT(&report),
+        CLI_END};
+    const cli_opt_t rec_opts[] = {CLI_RECORD_OPTS(&ro), CLI_END};
+    const cli_cmd_t cmd = {"severity", "FILE [options]",
+                           "The EN 1317 / MASH / SAE J211 severity figures of a recording.", opts, 1, 1, &path,
+                           "Unknown figures are null in JSON (\"-\" in text) with the reason in null_reasons.\n",
+                           rec_opts};
+    int rc = cli_parse(&cmd, argc, argv);
+    if (rc != CLI_RUN) return rc;
+    o.asi_method = method ? 2010 : 1998;
 
     record_t rec;
-    char err[512];
-    if (record_read(&rec, path, err, sizeof err) != 0) {
-        fprintf(stderr, "crashsim severity: %s\n", err);
-        return 1;
-    }
+    char err[1024];
+    if (report && out_dir_ready(report, err, sizeof err)) return cli_fail("severity", CS_EXIT_OUTPUT, err);
+    if (cli_read_record("severity", &rec, path, &ro) != 0) return CS_EXIT_INPUT;
     sev_result_t s;
     if (sev_compute(&s, &rec, &o, err, sizeof err) != 0) {
-        fprintf(stderr, "crashsim severity: %s\n", err);
         record_free(&rec);
-        return 1;
+        return cli_fail("severity", CS_EXIT_INPUT, err);
     }
-    if (json) print_json(&s, &rec); else print_text(&s, &rec);
+    rpt_id_t id = {path, &rec};
+    rc = CS_EXIT_OK;
+    if (report && report_severity(report, &id, &s, &o, err, sizeof err)) rc = cli_fail("severity", CS_EXIT_OUTPUT, err);
+    else if (json) print_json(&s, &rec);
+    else print_text(&s, &rec);
     record_free(&rec);
-    return 0;
+    return rc;
 }

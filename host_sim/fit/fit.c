@@ -376,6 +376,11 @@ int fit_run(const fit_opts_t *o, fit_result_t *res, char *err, size_t errlen)
     res->evals = c->evals;
     res->n_free = c->nf;
     res->n_ch = c->n_ch;
+    for (int i = 0; i < c->k->n_params; i++) res->lo[i] = res->hi[i] = NAN;
+    for (int j = 0; j < c->nf; j++) {
+        res->lo[c->idx[j]] = c->logp[j] ? pow(10, c->lo[j]) : c->lo[j];
+        res->hi[c->idx[j]] = c->logp[j] ? pow(10, c->hi[j]) : c->hi[j];
+    }
     for (int ch = 0; ch < c->n_ch; ch++) {
         const pulse_t *p = o->ch[ch];
         size_t n = c->n;

@@ -75,6 +75,8 @@ typedef struct {
     long evals;               /* model integrations */
     double seconds;           /* CPU time */
     int n_free;
+    double lo[MODEL_MAX_PARAMS], hi[MODEL_MAX_PARAMS];   /* the search's bounds of each free
+                                                              parameter; NaN for a fixed one */
 } fit_result_t;
 
 /* Set the inputs a single-channel fit takes from the pulse, where the kind

@@ -18,11 +18,15 @@ static inline void json_put_str(FILE *f, const char *s)
     fputc('"', f);
 }
 
-/* A number, or null when it is NaN (unknown). */
-static inline void json_put_num(FILE *f, double x)
+/* A number to `digits` significant digits, or null when it is NaN (unknown)
+ * or infinite: JSON has neither. */
+static inline void json_put_g(FILE *f, double x, int digits)
 {
-    if (isnan(x)) fputs("null", f);
-    else fprintf(f, "%.6g", x);
+    if (!isfinite(x)) fputs("null", f);
+    else fprintf(f, "%.*g", digits, x);
 }
+
+/* The same to 6 digits. */
+static inline void json_put_num(FILE *f, double x) { json_put_g(f, x, 6); }
 
 #endif

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "models/model_file.h"
+#include "io/out.h"
 
 #define LINE_MAX_CHARS 512
 
@@ -153,21 +154,12 @@ int model_file_print(FILE *f, const model_t *m, const char *comment)
 
 int model_file_write(const char *path, const model_t *m, const char *comment, char *err, size_t errlen)
 {
-    char tmp[4096];
-    FILE *f;
-    int bad;
-
-    snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    if (!(f = fopen(tmp, "w"))) {
-        snprintf(err, errlen, "%s: cannot write: %s", tmp, strerror(errno));
+    out_t o;
+    if (out_open(&o, path, err, errlen)) return -1;
+    if (model_file_print(o.f, m, comment)) {
+        out_abort(&o);
+        snprintf(err, errlen, "%s: cannot write: %s", path, strerror(errno));
         return -1;
     }
-    bad = model_file_print(f, m, comment);
-    bad |= fclose(f) != 0;
-    if (bad || rename(tmp, path)) {
-        remove(tmp);
-        snprintf(err, errlen, "%s: cannot write", path);
-        return -1;
-    }
-    return 0;
+    return out_close(&o, err, errlen);
 }

@@ -1,19 +1,15 @@
-/* svg.c - line plots as SVG and the diagnosis report (svg.h). */
-#include <errno.h>
+/* svg.c - line plots as inline SVG (svg.h). */
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include "report/svg.h"
 
-#define W 720
-#define H 310
 #define L 62
 #define R 20
 #define T 46 /* title, then the legend row */
 #define B 40
 #define CHAR_W 6.2 /* mean advance of an 11 px sans-serif character */
+#define SHADE_COLOR "#f4c542"
 
 double svg_tick_step(double lo, double hi, int target)
 {
@@ -23,151 +19,164 @@ double svg_tick_step(double lo, double hi, int target)
     return mag * (f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10);
 }
 
-static FILE *open_tmp(const char *path, char *tmp, size_t len)
+void svg_text(FILE *f, const char *s)
 {
-    snprintf(tmp, len, "%s.tmp", path);
-    return fopen(tmp, "w");
+    for (; s && *s; s++) {
+        if (*s == '&') fputs("&amp;", f);
+        else if (*s == '<') fputs("&lt;", f);
+        else if (*s == '>') fputs("&gt;", f);
+        else if (*s == '"') fputs("&quot;", f);
+        else fputc(*s, f);
+    }
 }
 
-static int close_tmp(FILE *f, const char *tmp, const char *path)
+static double sx(const svg_series_t *s, size_t i) { return s->x ? s->x[i] : s->x0 + (double)i * s->dx; }
+
+/* An axis: [lo, hi] widened to whole ticks of step `step`. */
+typedef struct {
+    double lo, hi, step;
+    int decimals;
+} axis_t;
+
+static axis_t axis(double lo, double hi, int target, int widen)
 {
-    int bad = ferror(f);
-    bad |= fclose(f) != 0;
-    if (bad || rename(tmp, path)) { remove(tmp); return -1; }
-    return 0;
+    axis_t a;
+    if (!(hi > lo)) { lo -= 1; hi += 1; }
+    a.step = svg_tick_step(lo, hi, target);
+    a.lo = widen ? a.step * floor(lo / a.step - 1e-9) : lo;
+    a.hi = widen ? a.step * ceil(hi / a.step + 1e-9) : hi;
+    a.decimals = a.step < 1 ? (int)ceil(-log10(a.step) - 1e-9) : 0;
+    return a;
 }
+
+typedef struct {
+    axis_t x, y;
+} frame_t;
+
+static double px(const frame_t *g, double x) { return L + (SVG_WIDTH - L - R) * (x - g->x.lo) / (g->x.hi - g->x.lo); }
+static double py(const frame_t *g, double y) { return T + (SVG_HEIGHT - T - B) * (g->y.hi - y) / (g->y.hi - g->y.lo); }
 
 /* One legend entry at x: a line (or, for the shading, a box) and the label;
  * returns the next entry's x. */
 static double legend_entry(FILE *f, double x, const char *label, const char *color, int box)
 {
     if (box)
-        fprintf(f, "<rect x=\"%.1f\" y=\"%d\" width=\"18\" height=\"10\" fill=\"%s\" opacity=\"0.3\"/>\n", x,
-                T - 17, color);
+        fprintf(f, "<rect x=\"%.1f\" y=\"%d\" width=\"18\" height=\"10\" fill=\"%s\" opacity=\"0.3\"/>\n", x, T - 17,
+                color);
     else
-        fprintf(f, "<line x1=\"%.1f\" x2=\"%.1f\" y1=\"%d\" y2=\"%d\" stroke=\"%s\" stroke-width=\"2\"/>\n", x,
-                x + 18, T - 12, T - 12, color);
-    fprintf(f, "<text x=\"%.1f\" y=\"%d\" fill=\"%s\">%s</text>\n", x + 23, T - 8, box ? "#444" : color, label);
+        fprintf(f, "<line x1=\"%.1f\" x2=\"%.1f\" y1=\"%d\" y2=\"%d\" stroke=\"%s\" stroke-width=\"2\"/>\n", x, x + 18,
+                T - 12, T - 12, color);
+    fprintf(f, "<text x=\"%.1f\" y=\"%d\" fill=\"%s\">", x + 23, T - 8, box ? "#444" : color);
+    svg_text(f, label);
+    fprintf(f, "</text>\n");
     return x + 23 + CHAR_W * (double)strlen(label) + 16;
 }
 
-int svg_plot(const char *path, const char *title, const char *ylabel, double dt, size_t n,
-             const svg_series_t *s, int ns, const diag_window_t *shade, int nshade)
+/* The series as one path; a non-finite point breaks it. More points than
+ * pixels: each pixel column keeps its first, lowest, highest and last point,
+ * so a one-sample peak still shows. */
+static void series_path(FILE *f, const frame_t *g, const svg_series_t *s)
 {
-    static const char shade_color[] = "#f4c542";
-    char tmp[1100];
-    double lo = INFINITY, hi = -INFINITY, tend = (double)(n ? n - 1 : 1) * dt * 1e3;
-    for (int k = 0; k < ns; k++)
-        for (size_t i = 0; i < n; i++)
-            if (isfinite(s[k].y[i])) { lo = fmin(lo, s[k].y[i]); hi = fmax(hi, s[k].y[i]); }
-    if (!(hi > lo)) { lo -= 1; hi += 1; }
-    double ys = svg_tick_step(lo, hi, 5), ts = svg_tick_step(0, tend, 6);
-    lo = ys * floor(lo / ys - 1e-9);
-    hi = ys * ceil(hi / ys + 1e-9);
-    FILE *f = open_tmp(path, tmp, sizeof tmp);
-    if (!f) return -1;
-#define PX(t) (L + (W - L - R) * (t) / tend)
-#define PY(v) (T + (H - T - B) * (hi - (v)) / (hi - lo))
-    fprintf(f, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" font-family=\"sans-serif\" "
-               "font-size=\"11\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n", W, H);
-    fprintf(f, "<text x=\"%d\" y=\"16\" font-size=\"13\">%s</text>\n", L, title);
-    for (int k = 0; k < nshade; k++)
-        fprintf(f, "<rect x=\"%.1f\" y=\"%d\" width=\"%.1f\" height=\"%d\" fill=\"%s\" opacity=\"0.3\"/>\n",
-                PX(shade[k].t_start_s * 1e3), T, PX(shade[k].t_end_s * 1e3) - PX(shade[k].t_start_s * 1e3) + 1,
-                H - T - B, shade_color);
-    /* ticks at whole multiples of the step; a tick's value printed with the
-       step's decimals (an exact zero, never -0 or 1e-17) */
-    int yd = ys < 1 ? (int)ceil(-log10(ys) - 1e-9) : 0, td = ts < 1 ? (int)ceil(-log10(ts) - 1e-9) : 0;
-    for (long i = lround(lo / ys); i <= lround(hi / ys); i++) {
-        double v = (double)i * ys;
-        fprintf(f, "<line x1=\"%d\" x2=\"%d\" y1=\"%.1f\" y2=\"%.1f\" stroke=\"%s\"/>\n", L, W - R, PY(v), PY(v),
-                i ? "#eee" : "#999");
-        fprintf(f, "<text x=\"%d\" y=\"%.1f\" text-anchor=\"end\">%.*f</text>\n", L - 4, PY(v) + 4, yd, i ? v : 0.0);
+    fprintf(f, "<path fill=\"none\" stroke=\"%s\" stroke-width=\"1.2\" d=\"", s->color);
+    int pen = 0;
+    long col = -1;
+    size_t first = 0, lo = 0, hi = 0, last = 0;
+    int have = 0;
+    const int thin = s->n > 2 * (size_t)(SVG_WIDTH - L - R);
+    for (size_t i = 0; i <= s->n; i++) {
+        int ok = i < s->n && isfinite(s->y[i]) && isfinite(sx(s, i));
+        long c = ok ? lround(px(g, sx(s, i))) : -2;
+        if (have && (!ok || !thin || c != col)) {  /* flush the column */
+            size_t idx[4] = {first, lo < hi ? lo : hi, lo < hi ? hi : lo, last};
+            int k = thin ? 4 : 1;
+            for (int j = 0; j < k; j++) {
+                if (j && idx[j] == idx[j - 1]) continue;
+                fprintf(f, "%c%.1f %.1f ", pen ? 'L' : 'M', px(g, sx(s, idx[j])), py(g, s->y[idx[j]]));
+                pen = 1;
+            }
+            have = 0;
+        }
+        if (!ok) { pen = 0; continue; }
+        if (!have) { first = lo = hi = i; col = c; have = 1; }
+        if (s->y[i] < s->y[lo]) lo = i;
+        if (s->y[i] > s->y[hi]) hi = i;
+        last = i;
     }
-    for (long i = 0; (double)i * ts <= tend * (1 + 1e-9); i++)
-        fprintf(f, "<text x=\"%.1f\" y=\"%d\" text-anchor=\"middle\">%.*f</text>\n", PX((double)i * ts), H - B + 14,
-                td, (double)i * ts);
-    fprintf(f, "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" fill=\"none\" stroke=\"#444\"/>\n", L, T,
-            W - L - R, H - T - B);
-    fprintf(f, "<text x=\"%d\" y=\"%d\" text-anchor=\"middle\">time after impact (ms)</text>\n", (W + L) / 2, H - 8);
-    fprintf(f, "<text x=\"14\" y=\"%d\" transform=\"rotate(-90 14 %d)\" text-anchor=\"middle\">%s</text>\n",
-            (H + T - B) / 2, (H + T - B) / 2, ylabel);
-    size_t step = n > 1500 ? n / 1500 : 1;
-    double lx = L;
-    for (int k = 0; k < ns; k++) {
-        fprintf(f, "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"1.2\" points=\"", s[k].color);
-        for (size_t i = 0; i < n; i += step) fprintf(f, "%.1f,%.1f ", PX((double)i * dt * 1e3), PY(s[k].y[i]));
-        fprintf(f, "\"/>\n");
-        lx = legend_entry(f, lx, s[k].label, s[k].color, 0);
-    }
-    if (nshade) legend_entry(f, lx, "mismatch window", shade_color, 1);
-    fprintf(f, "</svg>\n");
-#undef PX
-#undef PY
-    return close_tmp(f, tmp, path);
+    fprintf(f, "\"/>\n");
+    if (s->dots)
+        for (size_t i = 0; i < s->n; i++)
+            if (isfinite(s->y[i]) && isfinite(sx(s, i)))
+                fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3\" fill=\"%s\"/>\n", px(g, sx(s, i)), py(g, s->y[i]),
+                        s->color);
 }
 
-int svg_report(const char *dir, const char *source, const diag_pulse_t *p, const diag_result_t *r,
-               char *err, size_t errlen)
+void svg_plot(FILE *f, const svg_plot_t *p)
 {
-    char path[1024], tmp[1100];
-    size_t n = p->n;
-    if (mkdir(dir, 0777) && errno != EEXIST) { snprintf(err, errlen, "%s: cannot create directory", dir); return -1; }
-    double *rb = malloc(n * sizeof *rb), *rg = malloc(n * sizeof *rg);
-    double *v[3] = {malloc(n * sizeof(double)), malloc(n * sizeof(double)), malloc(n * sizeof(double))};
-    int rc = -1;
-    if (!rb || !rg || !v[0] || !v[1] || !v[2]) goto done;
-    for (size_t i = 0; i < n; i++) {
-        rb[i] = r->sim_base.a_g[i] - p->a_g[i];
-        rg[i] = r->sim_aug.a_g[i] - p->a_g[i];
-        v[0][i] = p->v_ms[i] * 3.6;
-        v[1][i] = r->sim_base.v_ms[i] * 3.6;
-        v[2][i] = r->sim_aug.v_ms[i] * 3.6;
+    double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
+    for (int k = 0; k < p->ns; k++)
+        for (size_t i = 0; i < p->s[k].n; i++) {
+            double x = sx(&p->s[k], i), y = p->s[k].y[i];
+            if (!isfinite(x) || !isfinite(y)) continue;
+            xlo = fmin(xlo, x), xhi = fmax(xhi, x), ylo = fmin(ylo, y), yhi = fmax(yhi, y);
+        }
+    for (int k = 0; k < p->nmark; k++)
+        if (isfinite(p->mark[k].x) && isfinite(p->mark[k].y)) ylo = fmin(ylo, p->mark[k].y), yhi = fmax(yhi, p->mark[k].y);
+    fprintf(f, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" font-family=\"sans-serif\" "
+               "font-size=\"11\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n", SVG_WIDTH, SVG_HEIGHT);
+    fprintf(f, "<text x=\"%d\" y=\"16\" font-size=\"13\">", L);
+    svg_text(f, p->title);
+    fprintf(f, "</text>\n");
+    if (!(xhi >= xlo)) { /* nothing finite to draw */
+        fprintf(f, "<text x=\"%d\" y=\"%d\" fill=\"#a00\">", L, SVG_HEIGHT / 2);
+        svg_text(f, p->note ? p->note : "no data");
+        fprintf(f, "</text>\n</svg>\n");
+        return;
     }
-    char aug[96];
-    snprintf(aug, sizeof aug, "augmented (%s)", r->finding);
-    svg_series_t sa[3] = {{p->a_g, "record (CFC 60)", "#222"}, {r->sim_base.a_g, "base pwlpm", "#1f77b4"},
-                          {r->sim_aug.a_g, aug, "#d62728"}};
-    svg_series_t sr[2] = {{rb, "base - record", "#1f77b4"}, {rg, "augmented - record", "#d62728"}};
-    svg_series_t sv[3] = {{v[0], "record", "#222"}, {v[1], "base pwlpm", "#1f77b4"}, {v[2], aug, "#d62728"}};
-    snprintf(path, sizeof path, "%s/accel.svg", dir);
-    if (svg_plot(path, "Acceleration", "g", p->dt_s, n, sa, 3, r->win, r->n_win)) goto done;
-    snprintf(path, sizeof path, "%s/residual.svg", dir);
-    if (svg_plot(path, "Residual of acceleration (mismatch windows shaded)", "g", p->dt_s, n, sr, 2, r->win,
-                 r->n_win)) goto done;
-    snprintf(path, sizeof path, "%s/velocity.svg", dir);
-    if (svg_plot(path, "Velocity", "km/h", p->dt_s, n, sv, 3, r->win, r->n_win)) goto done;
-    snprintf(path, sizeof path, "%s/index.html", dir);
-    FILE *f = open_tmp(path, tmp, sizeof tmp);
-    if (!f) goto done;
-    fprintf(f, "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>crashsim diagnose</title></head>\n"
-               "<body style=\"font-family:sans-serif;max-width:760px\">\n<h1>crashsim diagnose</h1>\n"
-               "<p>%s</p>\n<p><b>finding: %s</b>%s</p>\n<p>%s</p>\n", source, r->finding,
-            r->best >= 0 && !r->complete ? " (incomplete)" : "", r->explanation);
-    fprintf(f, "<table border=\"1\" cellpadding=\"3\"><tr><th></th><th>RMSE a (g)</th><th>RMSE v (km/h)</th>"
-               "<th>RMSE x (cm)</th><th>SG M %%</th><th>SG P %%</th><th>SG C %%</th><th>ANOVA mean %%</th>"
-               "<th>ANOVA std %%</th></tr>\n");
-    const metrics_t *m[2] = {&r->before, &r->after};
-    for (int i = 0; i < 2; i++)
-        fprintf(f, "<tr><td>%s</td><td>%.3f</td><td>%.3f</td><td>%.3f</td><td>%.2f</td><td>%.2f</td><td>%.2f</td>"
-                   "<td>%.2f</td><td>%.2f</td></tr>\n", i ? "after" : "before", m[i]->rmse_accel_g,
-                m[i]->rmse_vel_kmh, m[i]->rmse_disp_cm, m[i]->sg_m, m[i]->sg_p, m[i]->sg_c, m[i]->anova_mean,
-                m[i]->anova_std);
-    fprintf(f, "</table>\n<h2>Candidates</h2><table border=\"1\" cellpadding=\"3\"><tr><th>effect</th>"
-               "<th>delta BIC</th><th>RMSE a (g)</th><th>note</th></tr>\n");
-    for (int i = 0; i < r->n_cand; i++) {
-        char note[160];
-        fprintf(f, "<tr><td>%s</td><td>%.2f</td><td>%.3f</td><td>%s</td></tr>\n", r->cand[i].effect,
-                r->cand[i].delta_ic, r->cand[i].rmse_g, diag_cand_note(&r->cand[i], note, sizeof note));
+    frame_t g = {axis(xlo, xhi, 6, 0), axis(ylo, yhi, 5, 1)};
+    if (g.x.lo == g.x.hi) g.x.lo -= 1, g.x.hi += 1;
+    for (int k = 0; k < p->nshade; k++) {
+        double a = fmax(px(&g, p->shade[k].x0), L), b = fmin(px(&g, p->shade[k].x1), SVG_WIDTH - R);
+        if (b > a)
+            fprintf(f, "<rect x=\"%.1f\" y=\"%d\" width=\"%.1f\" height=\"%d\" fill=\"%s\" opacity=\"0.3\"/>\n", a, T,
+                    b - a + 1, SVG_HEIGHT - T - B, SHADE_COLOR);
     }
-    fprintf(f, "</table>\n<p>noise %.3f g, N_eff %.0f; sensor mount term c = %.3g s^2 (every model reads a - c a'')</p>\n",
-            r->sigma_g, r->n_eff, r->sim_base.mount_c);
-    if (r->occ_load_kg > 0)
-        fprintf(f, "<p>occupant: %s (%.1f kg on the body)</p>\n", DIAG_LOAD_NOTE, r->occ_load_kg);
-    fprintf(f, "<img src=\"accel.svg\"><br><img src=\"residual.svg\"><br><img src=\"velocity.svg\">\n</body></html>\n");
-    rc = close_tmp(f, tmp, path);
-done:
-    if (rc) snprintf(err, errlen, "%s: cannot write the report", dir);
-    free(rb); free(rg); free(v[0]); free(v[1]); free(v[2]);
-    return rc;
+    /* ticks at whole multiples of the step, printed with the step's decimals
+       (an exact zero, never -0 or 1e-17) */
+    for (long i = lround(g.y.lo / g.y.step); i <= lround(g.y.hi / g.y.step); i++) {
+        double v = (double)i * g.y.step;
+        fprintf(f, "<line x1=\"%d\" x2=\"%d\" y1=\"%.1f\" y2=\"%.1f\" stroke=\"%s\"/>\n", L, SVG_WIDTH - R, py(&g, v),
+                py(&g, v), i ? "#eee" : "#999");
+        fprintf(f, "<text x=\"%d\" y=\"%.1f\" text-anchor=\"end\">%.*f</text>\n", L - 4, py(&g, v) + 4, g.y.decimals,
+                i ? v : 0.0);
+    }
+    for (long i = lround(ceil(g.x.lo / g.x.step - 1e-9)); (double)i * g.x.step <= g.x.hi + 1e-9 * g.x.step; i++) {
+        double v = (double)i * g.x.step;
+        fprintf(f, "<text x=\"%.1f\" y=\"%d\" text-anchor=\"middle\">%.*f</text>\n", px(&g, v), SVG_HEIGHT - B + 14,
+                g.x.decimals, i ? v : 0.0);
+    }
+    fprintf(f, "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" fill=\"none\" stroke=\"#444\"/>\n", L, T,
+            SVG_WIDTH - L - R, SVG_HEIGHT - T - B);
+    fprintf(f, "<text x=\"%d\" y=\"%d\" text-anchor=\"middle\">", (SVG_WIDTH + L) / 2, SVG_HEIGHT - 8);
+    svg_text(f, p->xlabel);
+    fprintf(f, "</text>\n<text x=\"14\" y=\"%d\" transform=\"rotate(-90 14 %d)\" text-anchor=\"middle\">",
+            (SVG_HEIGHT + T - B) / 2, (SVG_HEIGHT + T - B) / 2);
+    svg_text(f, p->ylabel);
+    fprintf(f, "</text>\n");
+    double lx = L;
+    for (int k = 0; k < p->ns; k++) {
+        series_path(f, &g, &p->s[k]);
+        lx = legend_entry(f, lx, p->s[k].label, p->s[k].color, 0);
+    }
+    if (p->nshade) legend_entry(f, lx, p->shade_label ? p->shade_label : "shaded", SHADE_COLOR, 1);
+    for (int k = 0; k < p->nmark; k++) {
+        const svg_mark_t *m = &p->mark[k];
+        if (!isfinite(m->x) || !isfinite(m->y)) continue;
+        double x = px(&g, m->x), y = py(&g, m->y);
+        fprintf(f, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"5\" fill=\"none\" stroke=\"#000\" stroke-width=\"1.5\"/>\n", x, y);
+        fprintf(f, "<text x=\"%.1f\" y=\"%.1f\"%s>", x + (x > SVG_WIDTH / 2 ? -8 : 8), y - 8,
+                x > SVG_WIDTH / 2 ? " text-anchor=\"end\"" : "");
+        svg_text(f, m->label);
+        fprintf(f, "</text>\n");
+    }
+    fprintf(f, "</svg>\n");
 }

@@ -50,7 +50,7 @@ static int chans_alloc(chans_t *c, size_t n, int axes, int yaw)
 static void chans_free(chans_t *c) { free(c->block); }
 
 /* EN 1317-1:1998: 50 ms moving means through the logger's own window. */
-static void asi_1998(sev_result_t *s, chans_t *c, const record_t *r, int axes)
+static void asi_1998(sev_result_t *s, chans_t *c, const record_t *r, int axes, double *series)
 {
     double fs = 1.0 / r->dt_s;
     asi_t *w = malloc(sizeof *w);
@@ -66,7 +66,9 @@ static void asi_1998(sev_result_t *s, chans_t *c, const record_t *r, int axes)
         cs_real a[CS_AXES] = {0, 0, 0};
         for (int k = 0; k < axes; k++) a[k] = (cs_real)c->a180[k][i];
         asi_step(w, a);
+        if (series) series[i] = (double)asi_now(w);
     }
+    s->asi_clamped = w->clamped;
     s->asi = known((double)asi_max(w));
     s->asi_time_s = known(r->t0_s + asi_max_start_s(w));
     s->asi_end_s = known(r->t0_s + asi_max_end_s(w));
@@ -74,7 +76,7 @@ static void asi_1998(sev_result_t *s, chans_t *c, const record_t *r, int axes)
 }
 
 /* EN 1317-1:2010: 4-pole phaseless 13 Hz Butterworth, then the maximum. */
-static int asi_2010(sev_result_t *s, chans_t *c, const record_t *r, int axes)
+static int asi_2010(sev_result_t *s, chans_t *c, const record_t *r, int axes, double *series)
 {
     static const double lim[3] = {ASI_LIMIT_X_G, ASI_LIMIT_Y_G, ASI_LIMIT_Z_G};
     double fs = 1.0 / r->dt_s, best = -1.0;
@@ -91,6 +93,7 @@ static int asi_2010(sev_result_t *s, chans_t *c, const record_t *r, int axes)
         double q = 0.0;
         for (int k = 0; k < axes; k++) q += (b[k][i] / lim[k]) * (b[k][i] / lim[k]);
         if (q > best) { best = q; at = i; }
+        if (series) series[i] = sqrt(q);
     }
     for (int k = 0; k < axes; k++) free(b[k]);
     s->asi = known(sqrt(best));
@@ -217,13 +220,42 @@ static void kinematics(sev_result_t *s, chans_t *c, const record_t *r, size_t i0
 
 int sev_compute(sev_result_t *s, const record_t *r, const sev_opts_t *o, char *err, size_t errlen)
 {
+    return sev_compute_curves(s, NULL, r, o, err, errlen);
+}
+
+void sev_curves_free(sev_curves_t *cv)
+{
+    free(cv->block);
+    memset(cv, 0, sizeof *cv);
+}
+
+/* The curves from the filtered channels, after the figures. */
+static void curves_fill(sev_curves_t *cv, const chans_t *c, const sev_result_t *s, const record_t *r, size_t i0)
+{
+    double v0 = s->v0_kmh / KMH;
+    cv->v_known = v0 > 0.0;
+    for (size_t i = 0; i < r->n; i++) {
+        cv->raw_g[i] = r->ch[REC_AX][i] - s->offset[REC_AX];
+        cv->a180_g[i] = c->a180[0][i];
+        cv->a60_g[i] = c->ax60[i];
+        double dv = i < i0 ? 0.0 : c->tmp[i];   /* kinematics leaves dv in tmp */
+        cv->v_kmh[i] = (cv->v_known ? v0 - s->pol * dv : dv) * KMH;
+        cv->crush_m[i] = i < i0 || !cv->v_known ? NAN : c->crush[i];
+    }
+}
+
+int sev_compute_curves(sev_result_t *s, sev_curves_t *cv, const record_t *r, const sev_opts_t *o, char *err,
+                       size_t errlen)
+{
+    if (cv) memset(cv, 0, sizeof *cv);
     sev_fig_t *figs[] = {&s->asi, &s->asi_time_s, &s->asi_end_s, &s->thiv_kmh, &s->thiv_time_s, &s->phd_g,
                          &s->oiv_ms, &s->oiv_x_ms, &s->oiv_y_ms, &s->oiv_time_s, &s->ora_g, &s->ora_x_g,
                          &s->ora_y_g, &s->delta_v_kmh, &s->max_crush_m, &s->t_max_crush_s, &s->rebound_kmh,
                          &s->t_sep_s, &s->residual_crush_m, &s->peak_g, &s->t_peak_s, &s->peak180_g,
                          &s->t_peak180_s};
+    const size_t nfigs = sizeof figs / sizeof figs[0];
     memset(s, 0, sizeof *s);
-    for (size_t i = 0; i < sizeof figs / sizeof figs[0]; i++) *figs[i] = unknown_fig;
+    for (size_t i = 0; i < nfigs; i++) *figs[i] = unknown_fig;
     s->asi_method = o->asi_method;
     s->cfc_asi = s->cfc_flail = s->cfc_kin = 180;
     s->cfc_peak = 60;
@@ -248,6 +280,14 @@ int sev_compute(sev_result_t *s, const record_t *r, const sev_opts_t *o, char *e
 
     chans_t c;
     if (chans_alloc(&c, r->n, axes, r->ch[REC_YAW] != NULL) != 0) goto oom;
+    if (cv) {
+        double *p = cv->block = malloc(6 * r->n * sizeof(double));
+        if (!p) goto oom;
+        cv->n = r->n;
+        cv->raw_g = p, cv->a180_g = p + r->n, cv->a60_g = p + 2 * r->n;
+        cv->v_kmh = p + 3 * r->n, cv->crush_m = p + 4 * r->n, cv->asi = p + 5 * r->n;
+        for (size_t i = 0; i < 6 * r->n; i++) p[i] = NAN;
+    }
 
     /* zero level, then the filters */
     int chans[4] = {REC_AX, REC_AY, REC_AZ, REC_YAW};
@@ -266,18 +306,66 @@ int sev_compute(sev_result_t *s, const record_t *r, const sev_opts_t *o, char *e
         if (j211_filter(dest[k], c.tmp, r->n, fs, 180, J211_SAE) != 0) goto oom;
     }
 
+    /* a filtered channel that overflowed gives no figure at all */
+    for (int k = 0; k < 4; k++)
+        for (size_t i = 0; dest[k] && r->ch[chans[k]] && i < r->n; i++)
+            if (!isfinite(dest[k][i]) || (k == 0 && !isfinite(c.ax60[i]))) {
+                snprintf(s->note[2], sizeof s->note[2], "the filtered %s channel is not finite from t = %.6g s: "
+                         "the record holds samples beyond the range of the computation",
+                         k == 3 ? "yaw-rate" : k == 0 ? "x" : k == 1 ? "y" : "z", record_time(r, i));
+                for (size_t j = 0; j < nfigs; j++) *figs[j] = unknown(s->note[2]);
+                chans_free(&c);
+                return 0;
+            }
+
     if (o->asi_method == 2010) {
-        if (asi_2010(s, &c, r, axes) != 0) goto oom;
+        if (asi_2010(s, &c, r, axes, cv ? cv->asi : NULL) != 0) goto oom;
     } else {
-        asi_1998(s, &c, r, axes);
+        asi_1998(s, &c, r, axes, cv ? cv->asi : NULL);
     }
-    s->asi_class = isnan(s->asi.v) ? NULL : asi_class((cs_real)s->asi.v);
     flail_figures(s, &c, r, i0, axes);
     kinematics(s, &c, r, i0);
+    for (size_t j = 0; j < nfigs; j++)   /* no figure is ever inf or nan without its reason */
+        if (!figs[j]->why && !isfinite(figs[j]->v)) *figs[j] = unknown("not a finite number");
+    s->asi_class = isnan(s->asi.v) ? NULL : asi_class((cs_real)s->asi.v);
+    if (cv) curves_fill(cv, &c, s, r, i0);
     chans_free(&c);
     return 0;
 oom:
     chans_free(&c);
+    if (cv) sev_curves_free(cv);
     snprintf(err, errlen, "%s: out of memory", r->name);
     return -1;
+}
+
+int sev_rows(const sev_result_t *s, sev_row_t *out)
+{
+    const sev_row_t r[] = {
+        {"asi", &s->asi, "", s->cfc_asi},
+        {"asi_time_s", &s->asi_time_s, "s", s->cfc_asi},
+        {"asi_end_s", &s->asi_end_s, "s", s->cfc_asi},
+        {"thiv_kmh", &s->thiv_kmh, "km/h", s->cfc_flail},
+        {"thiv_time_s", &s->thiv_time_s, "s", s->cfc_flail},
+        {"phd_g", &s->phd_g, "g", s->cfc_flail},
+        {"oiv_ms", &s->oiv_ms, "m/s", s->cfc_flail},
+        {"oiv_x_ms", &s->oiv_x_ms, "m/s", s->cfc_flail},
+        {"oiv_y_ms", &s->oiv_y_ms, "m/s", s->cfc_flail},
+        {"oiv_time_s", &s->oiv_time_s, "s", s->cfc_flail},
+        {"ora_g", &s->ora_g, "g", s->cfc_flail},
+        {"ora_x_g", &s->ora_x_g, "g", s->cfc_flail},
+        {"ora_y_g", &s->ora_y_g, "g", s->cfc_flail},
+        {"delta_v_kmh", &s->delta_v_kmh, "km/h", s->cfc_kin},
+        {"max_crush_m", &s->max_crush_m, "m", s->cfc_kin},
+        {"t_max_crush_s", &s->t_max_crush_s, "s", s->cfc_kin},
+        {"rebound_kmh", &s->rebound_kmh, "km/h", s->cfc_kin},
+        {"t_sep_s", &s->t_sep_s, "s", s->cfc_peak},
+        {"residual_crush_m", &s->residual_crush_m, "m", s->cfc_kin},
+        {"peak_g", &s->peak_g, "g", s->cfc_peak},
+        {"t_peak_s", &s->t_peak_s, "s", s->cfc_peak},
+        {"peak_cfc180_g", &s->peak180_g, "g", s->cfc_kin},
+        {"t_peak_cfc180_s", &s->t_peak180_s, "s", s->cfc_kin},
+    };
+    int n = (int)(sizeof r / sizeof r[0]);
+    memcpy(out, r, sizeof r);
+    return n;
 }

@@ -42,6 +42,7 @@ typedef struct {
     sev_fig_t asi, asi_time_s;      /* ASI and its time: 1998 the window's start (EN 1317 names
                                      * ASI(t) by it), 2010 the sample of the maximum */
     sev_fig_t asi_end_s;            /* 1998: the end of that window */
+    unsigned asi_clamped;           /* 1998: samples the 50 ms window saturated (firmware/asi.h) */
     const char *asi_class;          /* "A", "B", "C", "above C"; NULL when ASI unknown */
     sev_fig_t thiv_kmh, thiv_time_s, phd_g;
     sev_fig_t oiv_ms, oiv_x_ms, oiv_y_ms, oiv_time_s, ora_g, ora_x_g, ora_y_g;
@@ -59,11 +60,43 @@ typedef struct {
     char note[3][160];              /* room for composed reasons */
 } sev_result_t;
 
+/* The curves behind the figures, per sample of the record (for plots). */
+typedef struct {
+    size_t n;
+    double *block;
+    double *raw_g;       /* x as recorded, zero level removed */
+    double *a180_g;      /* x at CFC 180 */
+    double *a60_g;       /* x at CFC 60 */
+    double *v_kmh;       /* closing speed v0 - |dv| (v0 unknown: the velocity change dv) */
+    double *crush_m;     /* crush from t = 0 (NaN before it, or when v0 is unknown) */
+    double *asi;         /* ASI(t): 1998 the window ending at the sample, 2010 the sample's */
+    int v_known;         /* v_kmh is the closing speed */
+} sev_curves_t;
+
+/* One figure as the outputs list it: JSON key (with its unit), the figure,
+ * the unit, the filter class it was computed at. */
+typedef struct {
+    const char *key;
+    const sev_fig_t *fig;
+    const char *unit;
+    int cfc;
+} sev_row_t;
+#define SEV_MAX_ROWS 40
+
+/* The figures of s in their order of report into out[SEV_MAX_ROWS]; returns
+ * their number. */
+int sev_rows(const sev_result_t *s, sev_row_t *out);
+
 void sev_opts_default(sev_opts_t *o);
 
 /* Compute every figure of record r. Returns 0, or -1 with err set (file
  * name from r->name) when the record cannot give any (sampling rate below
  * 10 x CFC 180, no sample at t >= 0, out of memory). */
 int sev_compute(sev_result_t *s, const record_t *r, const sev_opts_t *o, char *err, size_t errlen);
+
+/* The same, and the curves into cv (sev_curves_free releases them). */
+int sev_compute_curves(sev_result_t *s, sev_curves_t *cv, const record_t *r, const sev_opts_t *o, char *err,
+                       size_t errlen);
+void sev_curves_free(sev_curves_t *cv);
 
 #endif

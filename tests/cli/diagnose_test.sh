@@ -34,7 +34,7 @@ for k in finding complete explanation mismatch candidates params fit_before fit_
 done
 grep -q '"finding": "sensor_offset"' "$tmp/j" && pass || flunk "case 35 (offset 18.8% of peak): $(grep finding "$tmp/j")"
 [ -s "$tmp/out/base.model" ] && [ -s "$tmp/out/augmented.model" ] && pass || flunk "model files"
-[ -s "$tmp/rep/index.html" ] && [ -s "$tmp/rep/residual.svg" ] && pass || flunk "report files"
+[ -s "$tmp/rep/index.html" ] && grep -q "Residual of acceleration" "$tmp/rep/index.html" && pass || flunk "report page"
 grep -q "sensor mount term c = " "$tmp/rep/index.html" && pass || flunk "index.html lacks the sensor mount's term"
 if $bin simulate "$tmp/out/augmented.model" >/dev/null 2>"$tmp/err"; then pass; else flunk "simulate augmented.model: $(cat "$tmp/err")"; fi
 

@@ -177,8 +177,8 @@ fails 1 --model pwlpm "$d/nov0.csv" --mass 1000
 grep -q "impact speed" "$d/err" && pass || flunk "says the impact speed is missing: $(cat "$d/err")"
 fails 1 --model pwlpm "$d/nov0.csv" --v0 50
 grep -q "mass" "$d/err" && pass || flunk "says the mass is missing: $(cat "$d/err")"
-# a directory as -o target cannot be written: error, nothing on stdout
+# a directory as -o target cannot be written: exit 3 at once (before the fit), nothing on stdout
 $CS fit --model pwlpm $REC -o "$d" >"$d/out" 2>"$d/err"; got=$?
-[ "$got" -eq 1 ] && [ ! -s "$d/out" ] && pass || flunk "unwritable -o: exit $got, stdout $(wc -c <"$d/out")"
+[ "$got" -eq 3 ] && [ ! -s "$d/out" ] && pass || flunk "unwritable -o: exit $got, stdout $(wc -c <"$d/out")"
 
 done_checks fit_test

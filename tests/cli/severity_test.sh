@@ -38,7 +38,7 @@ expect_status 0 $cs filter --cfc 60 "$tmp/slow.csv"   # 1000 Hz >= 10 x 60
 echo "old content" > "$tmp/keep.csv"
 expect_status 1 $cs filter --cfc 180 "$tmp/slow.csv" -o "$tmp/keep.csv"
 [ "$(cat "$tmp/keep.csv")" = "old content" ] && pass || flunk "failed filter touched the existing -o file"
-expect_status 1 $cs filter --cfc 60 "$tmp/p.csv" -o "$tmp/nodir/x.csv"
+expect_status 3 $cs filter --cfc 60 "$tmp/p.csv" -o "$tmp/nodir/x.csv"
 [ -z "$(ls "$tmp" | grep '\.tmp\.')" ] && pass || flunk "temporary file left behind"
 expect_status 0 $cs filter --cfc 60 "$tmp/p.csv" -o "$tmp/f.csv"
 [ "$(wc -l < "$tmp/f.csv")" -eq "$(wc -l < "$tmp/p.csv")" ] && pass || flunk "filter lost samples"
@@ -93,6 +93,14 @@ awk -v s="$asi" 'BEGIN {exit !(s > 2.1168 && s < 2.1178)}' && pass || flunk "hal
 $cs severity "$tmp/p.csv" --json --asi-method 2010 | grep -q '"asi_method": 2010' && pass || flunk "2010 method"
 # a JSON parser that is not ours must accept the output (.ci/run installs python3)
 python3 -c 'import json,sys; json.load(open(sys.argv[1]))' "$tmp/s40.json" && pass || flunk "invalid JSON (python3's json)"
+
+# the ASI clamp count: a 5000 g block of 5 ms saturates the 50 ms window (4194 g at 10 kHz, firmware/asi.h)
+awk 'BEGIN { print "time_s,accel_g"; for (i = -200; i <= 3000; i++) printf "%.4f,%d\n", i / 10000, (i >= 100 && i < 150) ? -5000 : 0 }' >"$tmp/clip.csv"
+$cs severity "$tmp/clip.csv" --json >"$tmp/clip.json"
+n=$(json_num asi_clamped "$tmp/clip.json")
+[ "${n:-0}" -gt 0 ] && pass || flunk "5000 g block: asi_clamped $n"
+[ "$(json_num asi_clamped "$tmp/s.json")" = 0 ] && pass || flunk "half-sine: asi_clamped not 0"
+$cs severity "$tmp/clip.csv" | grep -q "asi_clamped .* samples saturated" && pass || flunk "text names the clamped samples"
 
 # --- the shipped NHTSA recording
 $cs severity $rec --json > "$tmp/n.json" || flunk "severity of the NHTSA recording"

@@ -98,5 +98,5 @@ bad 2 "usage" $CS simulate "$d/t33.model" --bogus
 bad 2 "--v0" $CS simulate "$d/t33.model" --v0 fast
 bad 2 "bad speed list" $CS predict "$d/f1.model" --v0 40,,56
 bad 2 "usage" $CS predict "$d/f1.model"
-bad 1 "cannot write" $CS simulate "$d/t33.model" -o "$d/no/such/dir/out.csv"
+bad 3 "out.csv: cannot create: .*no/such/dir: No such file" $CS simulate "$d/t33.model" -o "$d/no/such/dir/out.csv"
 done_checks simulate_test

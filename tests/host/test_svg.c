@@ -1,22 +1,13 @@
 /* test_svg - the report's plots: tick spacing against hand-worked nice
- * numbers, and a plot's file read back (ticks at whole steps, the zero line,
- * the legend above the plot frame, shading drawn). */
+ * numbers, and a plot's SVG read back (ticks at whole steps, the zero line,
+ * the legend above the plot frame, shading drawn, a one-sample peak kept
+ * when points outnumber pixels, a gap at a non-finite point, the note of a
+ * plot with nothing to draw, text escaped). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "check.h"
 #include "report/svg.h"
-
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    static char buf[1 << 18];
-    size_t n = fread(buf, 1, sizeof buf - 1, f);
-    buf[n] = 0;
-    fclose(f);
-    return buf;
-}
 
 int main(void)
 {
@@ -35,12 +26,15 @@ int main(void)
     enum { N = 1001 };
     static double y[N];
     for (int i = 0; i < N; i++) y[i] = -37 + 40.0 * i / (N - 1);
-    svg_series_t s = {y, "ramp", "#123456"};
-    diag_window_t w = {0.02, 0.03, PH_LOADING, Q_ACCEL};
-    const char *path = "build/tests/host/test_svg.svg";
-    CHECK(svg_plot(path, "t", "g", 1e-4, N, &s, 1, &w, 1) == 0, "svg_plot writes %s", path);
-    const char *f = slurp(path);
-    CHECK(f != NULL, "read back");
+    svg_series_t s = {NULL, y, N, 0.0, 0.1, "ramp", "#123456", 0};
+    svg_span_t w = {20, 30};
+    svg_plot_t p = {"t", "time (ms)", "g", &s, 1, &w, 1, "mismatch window", NULL, 0, NULL};
+    char *f = NULL;
+    size_t len = 0;
+    FILE *m = open_memstream(&f, &len);
+    svg_plot(m, &p);
+    fclose(m);
+    CHECK(f && strstr(f, "<svg") == f, "one <svg> element");
     if (f) {
         CHECK(strstr(f, ">-40</text>") && strstr(f, ">0</text>") && strstr(f, ">10</text>"),
               "value ticks -40, 0, 10 at whole steps");
@@ -54,6 +48,35 @@ int main(void)
         while (ty > f && strncmp(ty, " y=\"", 4)) ty--;
         CHECK(lg && atof(ty + 4) < 46, "legend above the frame (y %.0f)", lg ? atof(ty + 4) : -1);
     }
-    remove(path);
+    free(f);
+
+    /* 20000 points on 638 pixels: a one-sample peak of -50 g survives the
+       thinning; a NaN breaks the line (a second M); the axis reaches -50 */
+    enum { M = 20000 };
+    static double z[M];
+    for (int i = 0; i < M; i++) z[i] = i == 12345 ? -50 : i == 300 ? NAN : 1.0;
+    svg_series_t sz = {NULL, z, M, 0.0, 0.01, "spike & <noise>", "#654321", 0};
+    svg_plot_t pz = {"a < b", "t", "g", &sz, 1, NULL, 0, NULL, NULL, 0, NULL};
+    m = open_memstream(&f, &len);
+    svg_plot(m, &pz);
+    fclose(m);
+    const char *d = strstr(f, " d=\"");
+    int moves = 0, points = 0;
+    for (const char *q = d ? d + 4 : ""; *q && *q != '"'; q++) moves += *q == 'M', points += *q == 'M' || *q == 'L';
+    CHECK(moves == 2, "a NaN breaks the line (%d moves)", moves);
+    CHECK(points < 4 * 640 && points > 600, "thinned to the pixels (%d points)", points);
+    CHECK(strstr(f, ">-50</text>") != NULL, "the one-sample peak sets the axis and is drawn");
+    CHECK(strstr(f, "spike &amp; &lt;noise&gt;") && strstr(f, ">a &lt; b</text>"), "text escaped");
+    free(f);
+
+    /* nothing finite to draw: the note instead of a frame */
+    static double nan3[3] = {NAN, NAN, NAN};
+    svg_series_t sn = {NULL, nan3, 3, 0, 1, "x", "#000000", 0};
+    svg_plot_t pn = {"Crush", "t", "m", &sn, 1, NULL, 0, NULL, NULL, 0, "crush needs the impact speed"};
+    m = open_memstream(&f, &len);
+    svg_plot(m, &pn);
+    fclose(m);
+    CHECK(strstr(f, ">crush needs the impact speed</text>") && !strstr(f, "stroke=\"#444\""), "the note, no frame");
+    free(f);
     return check_done("test_svg");
 }

@@ -20,6 +20,7 @@ static const struct {
     {"fit",      cmd_fit,      "FILE      calibrate a model to a recording"},
     {"predict",  cmd_predict,  "MODEL     crush, its time and ASI per impact speed"},
     {"diagnose", cmd_diagnose, "FILE      find the physics a fitted model left out"},
+    {"batch",    cmd_batch,    "DIR|FILE...  a test series: one summary row per record"},
     
 };
 

@@ -34,6 +34,18 @@ static int check_ok, check_bad;
           "%s: got %.9g, want %.9g within %.3g%%", (what), (double)(got),    \
           (double)(want), 100.0 * (double)(rel))
 
+/* The file at path into buf[n] as a string ("" when it cannot be read). */
+static inline const char *check_read_file(const char *path, char *buf, size_t n)
+{
+    FILE *f = fopen(path, "rb");
+    buf[0] = 0;
+    if (!f) return buf;
+    size_t got = fread(buf, 1, n - 1, f);
+    buf[got] = 0;
+    fclose(f);
+    return buf;
+}
+
 static int check_done(const char *name)
 {
     printf("%s: %d ok, %d failed\n", name, check_ok, check_bad);

@@ -6,8 +6,10 @@
  */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include "cli/cmd.h"
 #include "cli/run.h"
+#include "io/mme_write.h"
 #include "io/out.h"
 #include "report/report.h"
 #include "standards/j211.h"
@@ -28,16 +30,47 @@ static void write_csv(FILE *f, const record_t *r, double *const ch[REC_CHANNELS]
     }
 }
 
+/* The filtered channels as an ISO-MME test named after the folder. */
+static int write_mme(const char *dir, const record_t *r, double *const ch[REC_CHANNELS], int cfc, char *err,
+                     size_t errlen)
+{
+    static const char *const what[REC_CHANNELS] = {"vehicle acceleration X", "vehicle acceleration Y",
+                                                    "vehicle acceleration Z", "vehicle yaw rate"};
+    static const char *const dim[REC_CHANNELS] = {"ACX", "ACY", "ACZ", "AVZ"};
+    char test[256], title[300], names[REC_CHANNELS][200];
+    size_t len = strlen(dir);
+    while (len > 1 && dir[len - 1] == '/') len--;
+    const char *base = dir + len;
+    while (base > dir && base[-1] != '/') base--;
+    snprintf(test, sizeof test, "%.*s", (int)(dir + len - base), base);
+    snprintf(title, sizeof title, "%s, SAE J211 CFC %d", r->name, cfc);
+    mme_channel_t c[REC_CHANNELS];
+    int n = 0;
+    for (int k = 0; k < REC_CHANNELS; k++) {
+        if (!ch[k]) continue;
+        snprintf(c[n].code, sizeof c[n].code, "10VEHC000000%s%c", dim[k], mme_filter_letter(cfc));
+        snprintf(names[n], sizeof names[n], "%s, CFC %d", what[k], cfc);
+        c[n].name = names[n];
+        c[n].unit = k == REC_YAW ? "deg/s" : "g";
+        c[n].y = ch[k];
+        c[n].cfc = cfc;
+        n++;
+    }
+    mme_test_t t = {test, title, r->mass_kg, r->v0_kmh, r->n, r->dt_s, r->t0_s, c, n};
+    return mme_write(dir, &t, err, errlen);
+}
+
 int cmd_filter(int argc, char **argv)
 {
     static const int classes[] = {60, 180, 600, 1000};
     const char *path = NULL, *out = "-", *report = NULL;
-    int k = -1, iso = 0;
+    int k = -1, iso = 0, mme = 0;
     cli_rec_t ro = {0};
     const cli_opt_t opts[] = {
         {"--cfc", NULL, "60|180|600|1000", CLI_WORD_T, &k, 0, 0, "60|180|600|1000", "Hz", "none: required",
          "the channel frequency class (SAE J211-1)", NULL},
-        CLI_PATH("--output", "-o", "OUT", &out, "-: standard output", "the filtered record (CSV)"),
+        CLI_PATH("--output", "-o", "OUT", &out, "-: standard output", "the filtered record (a CSV file, or the folder with --format mme)"),
+        CLI_WORD("--format", "csv|mme", &mme, "-", "csv: our CSV; mme: an ISO-MME test folder (-o DIR: DIR/NAME.mme, DIR/Channel/)"),
         CLI_FLAG("--iso6487", &iso, "the ISO 6487 design frequency instead of SAE J211's"),
         CLI_REPORT(&report),
         CLI_END};
@@ -55,7 +88,12 @@ int cmd_filter(int argc, char **argv)
     }
     int cfc = classes[k], variant = iso ? J211_ISO6487 : J211_SAE;
     char err[1024];
-    if (out_path_ready(out, err, sizeof err) || (report && out_dir_ready(report, err, sizeof err)))
+    if (mme && !strcmp(out, "-")) {
+        fprintf(stderr, "crashsim filter: --format mme writes a folder: give -o DIR\n");
+        return cli_usage(&cmd);
+    }
+    if ((mme ? out_dir_ready(out, err, sizeof err) : out_path_ready(out, err, sizeof err)) ||
+        (report && out_dir_ready(report, err, sizeof err)))
         return cli_fail("filter", CS_EXIT_OUTPUT, err);
 
     record_t r;
@@ -80,7 +118,9 @@ int cmd_filter(int argc, char **argv)
     rpt_id_t id = {path, &r};
     if (rc == 0 && report && report_filter(report, &id, cfc, ch, err, sizeof err)) rc = cli_fail("filter", CS_EXIT_OUTPUT, err);
     out_t o;
-    if (rc == 0) {
+    if (rc == 0 && mme) {
+        if (write_mme(out, &r, ch, cfc, err, sizeof err)) rc = cli_fail("filter", CS_EXIT_OUTPUT, err);
+    } else if (rc == 0) {
         if (out_open(&o, out, err, sizeof err) != 0) rc = CS_EXIT_OUTPUT;
         else {
             write_csv(o.f, &r, ch);

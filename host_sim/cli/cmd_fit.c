@@ -157,10 +157,7 @@ int cmd_fit(int argc, char **argv)
             goto done;
         }
     }
-    o.model.kind = kind;
-    for (int i = 0; i < kind->n_params; i++)
-        o.model.p[i] = kind->params[i].flags & MP_OPTIONAL ? kind->params[i].lo : NAN;
-    fit_inputs_from_pulse(&o.model, &pul[0]);
+    fit_model_start(&o.model, kind, &pul[0]);
     if (n_ch == 2) {
         /* Second channel: the occupant rides at the vehicle's speed; the
          * head-on target moves towards the bullet at its own speed. */
@@ -192,6 +189,7 @@ int cmd_fit(int argc, char **argv)
             if (icm >= 0) o.model.p[icm] = cmax;
         }
     }
+    uint64_t fixed = 0;
     for (int s = 0; s < n_set; s++) {
         const char *eq = strchr(set[s], '=');
         char name[64];
@@ -212,23 +210,10 @@ int cmd_fit(int argc, char **argv)
         double v;
         if (cli_number("fit", "--set", eq + 1, -1e300, 1e300, &v)) { rc = CS_EXIT_USAGE; goto done; }
         o.model.p[ix] = v;
-        set[s] = kind->params[ix].name; /* remember which one */
+        fixed |= 1ull << ix;
     }
-    for (int i = 0; i < kind->n_params; i++) {
-        int fixed = kind->params[i].flags & MP_INPUT;
-        for (int s = 0; s < n_set; s++) fixed |= set[s] == kind->params[i].name;
-        if (!fixed) o.free_mask |= 1ull << i;
-        else if (isnan(o.model.p[i])) {
-            fprintf(stderr, "crashsim fit: %s: input %s unknown (give --set %s=VALUE)\n", kind->name,
-                    kind->params[i].name, kind->params[i].name);
-            rc = CS_EXIT_USAGE;
-            goto done;
-        }
-    }
-    for (int i = 0; i < kind->n_params; i++)
-        if (isnan(o.model.p[i])) o.model.p[i] = kind->params[i].lo; /* free: the search sets it */
-    if (o.free_mask == 0) {
-        fprintf(stderr, "crashsim fit: every parameter of %s is fixed\n", kind->name);
+    if (!(o.free_mask = fit_free_mask(&o.model, fixed, err, sizeof err))) {
+        fprintf(stderr, "crashsim fit: %s: %s\n", kind->name, err);
         rc = CS_EXIT_USAGE;
         goto done;
     }

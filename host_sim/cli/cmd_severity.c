@@ -62,21 +62,21 @@ static void print_text(const sev_result_t *s, const record_t *rec)
     sev_row_t r[SEV_MAX_ROWS];
     int n = sev_rows(s, r);
     printf("%s\n", rec->name);
-    printf("  %-17s %s\n", "asi method", s->asi_method == 2010 ? "EN 1317-1:2010 (CFC 180 + 13 Hz phaseless Butterworth)"
+    printf("  %-20s %s\n", "asi method", s->asi_method == 2010 ? "EN 1317-1:2010 (CFC 180 + 13 Hz phaseless Butterworth)"
                                                                  : "EN 1317-1:1998 (CFC 180 + 50 ms moving mean)");
     for (int i = 0; i < n; i++) {
         if (r[i].fig->why)
-            printf("  %-17s %-12s  (CFC %d)  %s\n", r[i].key, "-", r[i].cfc, r[i].fig->why);
+            printf("  %-20s %-12s  (CFC %d)  %s\n", r[i].key, "-", r[i].cfc, r[i].fig->why);
         else
-            printf("  %-17s %-12.6g  (CFC %d)  %s\n", r[i].key, r[i].fig->v, r[i].cfc, r[i].unit);
-        if (i == 0) printf("  %-17s %s\n", "asi_class", s->asi_class ? s->asi_class : "-");
+            printf("  %-20s %-12.6g  (CFC %d)  %s\n", r[i].key, r[i].fig->v, r[i].cfc, r[i].unit);
+        if (i == 0) printf("  %-20s %s\n", "asi_class", s->asi_class ? s->asi_class : "-");
         if (i == 0 && s->asi_clamped)
-            printf("  %-17s %u samples saturated the 50 ms window (|a| beyond its range): ASI is a lower bound\n",
+            printf("  %-20s %u samples saturated the 50 ms window (|a| beyond its range): ASI is a lower bound\n",
                    "asi_clamped", s->asi_clamped);
     }
-    if (s->v0_kmh > 0.0) printf("  %-17s %.6g km/h\n", "v0_kmh", s->v0_kmh);
-    else printf("  %-17s -  (unknown: crush needs it)\n", "v0_kmh");
-    printf("  %-17s x %.4g g, y %.4g g, z %.4g g, yaw %.4g deg/s (pre-impact mean)\n", "zero offset",
+    if (s->v0_kmh > 0.0) printf("  %-20s %.6g km/h\n", "v0_kmh", s->v0_kmh);
+    else printf("  %-20s -  (unknown: crush needs it)\n", "v0_kmh");
+    printf("  %-20s x %.4g g, y %.4g g, z %.4g g, yaw %.4g deg/s (pre-impact mean)\n", "zero offset",
            s->offset[REC_AX], s->offset[REC_AY], s->offset[REC_AZ], s->offset[REC_YAW]);
 }
 

@@ -338,6 +338,30 @@ static void run_default(ctx_t *c, const double *zs, int ns, double *zbest, doubl
     }
 }
 
+void fit_model_start(model_t *m, const model_kind_t *kind, const pulse_t *p)
+{
+    m->kind = kind;
+    for (int i = 0; i < kind->n_params; i++) m->p[i] = kind->params[i].flags & MP_OPTIONAL ? kind->params[i].lo : NAN;
+    fit_inputs_from_pulse(m, p);
+}
+
+uint64_t fit_free_mask(model_t *m, uint64_t fixed, char *err, size_t errlen)
+{
+    const model_kind_t *k = m->kind;
+    uint64_t mask = 0;
+    for (int i = 0; i < k->n_params; i++) {
+        if (!(k->params[i].flags & MP_INPUT) && !(fixed >> i & 1)) mask |= 1ull << i;
+        else if (isnan(m->p[i])) {
+            snprintf(err, errlen, "input %s unknown (give --set %s=VALUE)", k->params[i].name, k->params[i].name);
+            return 0;
+        }
+    }
+    for (int i = 0; i < k->n_params; i++)
+        if (isnan(m->p[i])) m->p[i] = k->params[i].lo; /* free: the search sets it */
+    if (!mask) snprintf(err, errlen, "every parameter of %s is fixed", k->name);
+    return mask;
+}
+
 int fit_run(const fit_opts_t *o, fit_result_t *res, char *err, size_t errlen)
 {
     clock_t t0 = clock();

@@ -84,6 +84,16 @@ typedef struct {
  * cm_m (the pulse's maximum crush, the upper knot of F.5). */
 void fit_inputs_from_pulse(model_t *m, const pulse_t *p);
 
+/* The start of a fit of `kind` to pulse p: every parameter NaN (unknown;
+ * an optional one at its lower bound), then the inputs p gives. */
+void fit_model_start(model_t *m, const model_kind_t *kind, const pulse_t *p);
+
+/* The parameters to fit: all but the inputs and those in `fixed` (bit i).
+ * A free one still NaN starts at its lower bound. Returns the mask, or 0
+ * with err ("input K unknown (give --set K=VALUE)", "every parameter of K
+ * is fixed"). */
+uint64_t fit_free_mask(model_t *m, uint64_t fixed, char *err, size_t errlen);
+
 /* Fit. Returns 0, or -1 with a message (no free parameter, the start model
  * does not build, a channel missing or of another length). */
 int fit_run(const fit_opts_t *opts, fit_result_t *res, char *err, size_t errlen);

@@ -6,6 +6,7 @@
 #include "asi.h"
 #include "standards/butter.h"
 #include "cs_real.h"
+#include "standards/criteria.h"
 #include "standards/flail.h"
 #include "standards/j211.h"
 #include "standards/severity.h"
@@ -218,6 +219,83 @@ static void kinematics(sev_result_t *s, chans_t *c, const record_t *r, size_t i0
     s->residual_crush_m = known(cr[is]);
 }
 
+/* OLC of the vehicle's speed from t = 0 (kinematics leaves dv in tmp). */
+static void olc_figure(sev_result_t *s, const chans_t *c, const record_t *r, size_t i0)
+{
+    if (!(s->v0_kmh > 0.0)) {
+        s->olc_g = s->olc_t1_s = s->olc_t2_s = unknown("needs the impact speed (EV5 header or --v0 KMH)");
+        return;
+    }
+    size_t n = r->n - i0;
+    double *v = malloc(n * sizeof *v), olc, t1, t2, v0 = s->v0_kmh / KMH;
+    int why = 0;
+    if (!v) {
+        s->olc_g = s->olc_t1_s = s->olc_t2_s = unknown("out of memory");
+        return;
+    }
+    for (size_t k = 0; k < n; k++) v[k] = v0 - s->pol * c->tmp[i0 + k];
+    if (olc_compute(v, n, r->dt_s, &olc, &t1, &t2, &why) == 0) {
+        s->olc_g = known(olc / CS_G);
+        s->olc_t1_s = known(record_time(r, i0) + t1);
+        s->olc_t2_s = known(record_time(r, i0) + t2);
+    } else {
+        s->olc_g = s->olc_t1_s = s->olc_t2_s =
+            unknown(why == 1 ? "the record ends before the virtual occupant has flown 65 mm"
+                             : "the record ends before the virtual occupant's 235 mm of restraint");
+    }
+    free(v);
+}
+
+/* HIC15, HIC36 (CFC 1000) and the 3 ms clip (CFC 180) on the resultant of
+ * the record's acceleration axes: the dummy's head or chest figures when
+ * the record is that channel. 0, or -1 out of memory. */
+static int dummy_figures(sev_result_t *s, const chans_t *c, const record_t *r, int axes)
+{
+    size_t n = r->n;
+    double fs = 1.0 / r->dt_s, *res = malloc(3 * n * sizeof *res), *f = res ? res + n : NULL, *in = res ? res + 2 * n : NULL;
+    if (!res) return -1;
+    /* the 3 ms clip: resultant at CFC 180 */
+    for (size_t i = 0; i < n; i++) {
+        double q = 0.0;
+        for (int k = 0; k < axes; k++) q += c->a180[k][i] * c->a180[k][i];
+        res[i] = sqrt(q);
+    }
+    double cum, cont;
+    if (clip_compute(res, n, r->dt_s, 0.003, &cum, &cont) == 0) {
+        s->clip3ms_g = known(cum);
+        s->clip3ms_cont_g = known(cont);
+    } else {
+        s->clip3ms_g = s->clip3ms_cont_g = unknown("the record is shorter than 3 ms");
+    }
+    /* HIC: resultant at CFC 1000 */
+    if (fs < 10.0 * 1000.0) {
+        snprintf(s->note[0], sizeof s->note[0], "needs CFC 1000, which needs at least 10000 Hz (10 x CFC); "
+                 "this record: %.6g Hz", fs);
+        s->hic15 = s->hic15_t1_s = s->hic15_t2_s = s->hic36 = s->hic36_t1_s = s->hic36_t2_s = unknown(s->note[0]);
+        free(res);
+        return 0;
+    }
+    static const int ch[3] = {REC_AX, REC_AY, REC_AZ};
+    for (size_t i = 0; i < n; i++) res[i] = 0.0;
+    for (int k = 0; k < axes; k++) {
+        for (size_t i = 0; i < n; i++) in[i] = r->ch[ch[k]][i] - s->offset[ch[k]];
+        if (j211_filter(f, in, n, fs, 1000, J211_SAE) != 0) { free(res); return -1; }
+        for (size_t i = 0; i < n; i++) res[i] += f[i] * f[i];
+    }
+    for (size_t i = 0; i < n; i++) res[i] = sqrt(res[i]);
+    const struct { double tmax; sev_fig_t *h, *t1, *t2; } w[2] = {
+        {0.015, &s->hic15, &s->hic15_t1_s, &s->hic15_t2_s}, {0.036, &s->hic36, &s->hic36_t1_s, &s->hic36_t2_s}};
+    for (int k = 0; k < 2; k++) {
+        double h, t1, t2;
+        if (hic_compute(res, n, r->dt_s, w[k].tmax, &h, &t1, &t2) != 0) { free(res); return -1; }
+        *w[k].h = known(h);
+        *w[k].t1 = known(r->t0_s + t1);
+        *w[k].t2 = known(r->t0_s + t2);
+    }
+    free(res);
+    return 0;
+}
+
 int sev_compute(sev_result_t *s, const record_t *r, const sev_opts_t *o, char *err, size_t errlen)
 {
     return sev_compute_curves(s, NULL, r, o, err, errlen);
@@ -252,13 +330,16 @@ int sev_compute_curves(sev_result_t *s, sev_curves_t *cv, const record_t *r, con
                          &s->oiv_ms, &s->oiv_x_ms, &s->oiv_y_ms, &s->oiv_time_s, &s->ora_g, &s->ora_x_g,
                          &s->ora_y_g, &s->delta_v_kmh, &s->max_crush_m, &s->t_max_crush_s, &s->rebound_kmh,
                          &s->t_sep_s, &s->residual_crush_m, &s->peak_g, &s->t_peak_s, &s->peak180_g,
-                         &s->t_peak180_s};
+                         &s->t_peak180_s, &s->olc_g, &s->olc_t1_s, &s->olc_t2_s, &s->hic15, &s->hic15_t1_s,
+                         &s->hic15_t2_s, &s->hic36, &s->hic36_t1_s, &s->hic36_t2_s, &s->clip3ms_g,
+                         &s->clip3ms_cont_g};
     const size_t nfigs = sizeof figs / sizeof figs[0];
     memset(s, 0, sizeof *s);
     for (size_t i = 0; i < nfigs; i++) *figs[i] = unknown_fig;
     s->asi_method = o->asi_method;
     s->cfc_asi = s->cfc_flail = s->cfc_kin = 180;
     s->cfc_peak = 60;
+    s->cfc_hic = 1000;
     s->v0_kmh = o->v0_kmh > 0.0 ? o->v0_kmh : (r->v0_kmh > 0.0 ? r->v0_kmh : 0.0);
 
     double fs = 1.0 / r->dt_s;
@@ -325,6 +406,8 @@ int sev_compute_curves(sev_result_t *s, sev_curves_t *cv, const record_t *r, con
     }
     flail_figures(s, &c, r, i0, axes);
     kinematics(s, &c, r, i0);
+    olc_figure(s, &c, r, i0);
+    if (dummy_figures(s, &c, r, axes) != 0) goto oom;
     for (size_t j = 0; j < nfigs; j++)   /* no figure is ever inf or nan without its reason */
         if (!figs[j]->why && !isfinite(figs[j]->v)) *figs[j] = unknown("not a finite number");
     s->asi_class = isnan(s->asi.v) ? NULL : asi_class((cs_real)s->asi.v);
@@ -364,6 +447,17 @@ int sev_rows(const sev_result_t *s, sev_row_t *out)
         {"t_peak_s", &s->t_peak_s, "s", s->cfc_peak},
         {"peak_cfc180_g", &s->peak180_g, "g", s->cfc_kin},
         {"t_peak_cfc180_s", &s->t_peak180_s, "s", s->cfc_kin},
+        {"olc_g", &s->olc_g, "g", s->cfc_kin},
+        {"olc_t1_s", &s->olc_t1_s, "s", s->cfc_kin},
+        {"olc_t2_s", &s->olc_t2_s, "s", s->cfc_kin},
+        {"hic15", &s->hic15, "", s->cfc_hic},
+        {"hic15_t1_s", &s->hic15_t1_s, "s", s->cfc_hic},
+        {"hic15_t2_s", &s->hic15_t2_s, "s", s->cfc_hic},
+        {"hic36", &s->hic36, "", s->cfc_hic},
+        {"hic36_t1_s", &s->hic36_t1_s, "s", s->cfc_hic},
+        {"hic36_t2_s", &s->hic36_t2_s, "s", s->cfc_hic},
+        {"clip3ms_g", &s->clip3ms_g, "g", s->cfc_kin},
+        {"clip3ms_continuous_g", &s->clip3ms_cont_g, "g", s->cfc_kin},
     };
     int n = (int)(sizeof r / sizeof r[0]);
     memcpy(out, r, sizeof r);

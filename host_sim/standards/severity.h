@@ -12,6 +12,9 @@
  *   delta-V,     CFC 180 ax (J211-1: CFC 180 for integration), trapezoid
  *   crush, rebound  integrals from t = 0
  *   peak, separation  CFC 60 ax (J211-1: CFC 60 for structural acceleration)
+ *   OLC          the vehicle's speed from CFC 180 ax (Euro NCAP MPDB; criteria.h)
+ *   HIC15, HIC36 the resultant of the record's axes at CFC 1000 (a head channel)
+ *   3 ms clip    the resultant at CFC 180 (a chest channel), cumulative and continuous
  *
  * Every figure is a sev_fig_t: a value, or NaN with the reason it is not
  * known (no impact speed, head never reached the surface, record too short).
@@ -52,10 +55,13 @@ typedef struct {
     sev_fig_t t_sep_s, residual_crush_m;
     sev_fig_t peak_g, t_peak_s;     /* largest |ax| after t = 0, J211 sign (CFC 60) */
     sev_fig_t peak180_g, t_peak180_s; /* the same at CFC 180 (the logger's class) */
+    sev_fig_t olc_g, olc_t1_s, olc_t2_s;  /* Occupant Load Criterion and its phases (criteria.h, CFC 180) */
+    sev_fig_t hic15, hic15_t1_s, hic15_t2_s, hic36, hic36_t1_s, hic36_t2_s;   /* of the axes' resultant, CFC 1000 */
+    sev_fig_t clip3ms_g, clip3ms_cont_g;  /* 3 ms clip of the resultant, CFC 180: cumulative, continuous */
     double v0_kmh;                  /* impact speed used (0: unknown) */
     double offset[REC_CHANNELS];    /* zero level taken off (g, deg/s) */
     int pol;                        /* pulse direction along x: -1 (frontal) or +1 */
-    int cfc_asi, cfc_flail, cfc_kin, cfc_peak;   /* filter classes used */
+    int cfc_asi, cfc_flail, cfc_kin, cfc_peak, cfc_hic;   /* filter classes used */
     double asi_filter_hz;           /* 2010: the Butterworth frequency; 0 for 1998 */
     char note[3][160];              /* room for composed reasons */
 } sev_result_t;

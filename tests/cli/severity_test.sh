@@ -3,7 +3,7 @@
 # `crashsim replay --vs-standard`: refusals, atomic output, file:line
 # errors, exit codes, the JSON keys, and figures on the shipped recording.
 . tests/cli_lib.sh
-cs=build/crashsim
+cs=${CS:-build/crashsim}
 rec=tests/data/nhtsa-10146/v10146.EV5
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 
@@ -108,6 +108,69 @@ asi=$(json_num asi "$tmp/n.json")
 awk -v a="$asi" 'BEGIN {exit !(a > 2 && a < 3)}' && pass || flunk "NHTSA ASI $asi outside 2-3"
 grep -q '"asi_class": "above C"' "$tmp/n.json" && pass || flunk "NHTSA class"
 grep -q '"residual_crush_m": [0-9]' "$tmp/n.json" && pass || flunk "NHTSA residual crush known"
+
+# OLC by a second algorithm: the occupant simulated forward (free flight to 65 mm, then a constant
+# deceleration D until it moves with the car) and D found by bisection so that its relative travel
+# ends at 300 mm; on the CFC 180 channel of filter (zero level: the mean before t = 0), from 57.09 km/h
+$cs filter --cfc 180 $rec -o "$tmp/n180.csv"
+olc_awk=$(awk -F, 'BEGIN { n = 0 } NR > 1 { t[n] = $1; a[n] = $2; n++ }
+    function rel(D,   i, s, u, v, vo, free, du) {   # the relative travel where the occupant stops closing
+        v = v0; vo = v0; s = 0; free = 1
+        for (i = i0 + 1; i < n; i++) {
+            v += 9.80665 * dt * 0.5 * (a[i - 1] + a[i] - 2 * z)
+            if (!free) vo -= D * dt
+            u = vo - v
+            if (!free && u <= 0) return s
+            s += u * dt
+            if (free && s >= 0.065) free = 0
+        }
+        return 1e9
+    }
+    END { dt = t[1] - t[0]; v0 = 57.09 / 3.6
+          for (i = 0; t[i] < 0; i++) { z += a[i]; m++ }; z /= m; i0 = i
+          lo = 50; hi = 2000
+          for (k = 0; k < 60; k++) { D = (lo + hi) / 2; if (rel(D) > 0.3) lo = D; else hi = D }
+          printf "%.4f", D / 9.80665 }' "$tmp/n180.csv")
+olc=$(json_num olc_g "$tmp/n.json")
+awk -v a="$olc" -v b="$olc_awk" 'BEGIN { exit !(a > 0 && (a - b) / b < 0.005 && (b - a) / b < 0.005) }' && pass \
+    || flunk "OLC $olc g, a forward simulation of the occupant gives $olc_awk g"
+for k in hic15 hic36 clip3ms_g clip3ms_continuous_g olc_t1_s olc_t2_s asi_clamped; do
+    grep -q "\"$k\": [0-9]" "$tmp/n.json" && pass || flunk "NHTSA JSON: $k not a number"
+done
+# HIC of a 10 kHz half-sine record (80 g x 10 ms) against the closed form (firmware/REFERENCE.md §12):
+# w = 0.6702 x 10 ms, HIC = w (2 A T sin(x) / (pi w))^2.5 with x = 1.0528 -> 1148.6 (HIC15 = HIC36)
+awk 'BEGIN { print "time_s,accel_g"; for (i = -200; i <= 2000; i++) { t = i / 10000;
+             printf "%.4f,%.9f\n", t, (t >= 0 && t <= 0.01) ? 80 * sin(3.14159265358979 * t / 0.01) : 0 } }' >"$tmp/head.csv"
+$cs severity "$tmp/head.csv" --json >"$tmp/h.json"
+for k in hic15 hic36; do
+    h=$(json_num $k "$tmp/h.json")
+    awk -v h="$h" 'BEGIN { x = 1.052803; w = 2 * 0.01 * x / 3.14159265358979
+        want = w * (2 * 80 * 0.01 * sin(x) / (3.14159265358979 * w)) ^ 2.5
+        exit !(h > want * 0.995 && h < want * 1.005) }' && pass || flunk "$k of the half-sine: $h"
+done
+# below 10 kHz there is no CFC 1000: HIC unknown with the reason
+$cs severity "$tmp/slow.csv" --json >/dev/null 2>&1   # 1000 Hz is refused outright (CFC 180)
+awk 'BEGIN { print "time_s,accel_g"; for (i = -100; i <= 1500; i++) printf "%.5f,%.6f\n", i / 5000, (i >= 0 && i <= 400) ? -30 * sin(3.14159265 * i / 400) : 0 }' >"$tmp/p5k.csv"
+$cs severity "$tmp/p5k.csv" --json >"$tmp/p5k.json"
+grep -q '"hic15": null' "$tmp/p5k.json" && grep -q '"hic15": "needs CFC 1000, which needs at least 10000 Hz' "$tmp/p5k.json" \
+    && pass || flunk "5 kHz: HIC15 null with its reason"
+
+# --- filter --format mme: an ISO-MME folder; its samples are the CSV's, as printed
+expect_status 2 $cs filter --cfc 180 $rec --format mme
+expect_status 3 $cs filter --cfc 180 $rec --format mme -o "$tmp/no/T1"
+$cs filter --cfc 180 "$tmp/p3.csv" --format mme -o "$tmp/T3" >"$tmp/o" && [ ! -s "$tmp/o" ] && pass || flunk "filter --format mme"
+for f in T3.mme Channel/T3.chn Channel/T3.001 Channel/T3.002 Channel/T3.003; do
+    [ -s "$tmp/T3/$f" ] && pass || flunk "ISO-MME folder lacks $f"
+done
+[ "$(grep -c '^Name of channel 00[123] *:10VEHC000000AC[XYZ]C / ' "$tmp/T3/Channel/T3.chn")" -eq 3 ] && pass \
+    || flunk "three channels, class C last: $(cat "$tmp/T3/Channel/T3.chn")"
+grep -q '^Channel frequency class *:180$' "$tmp/T3/Channel/T3.002" && pass || flunk "Channel frequency class 180"
+$cs filter --cfc 180 "$tmp/p3.csv" -o "$tmp/f3b.csv"
+for k in 1 2 3; do
+    tail -n +2 "$tmp/f3b.csv" | cut -d, -f$((k + 1)) >"$tmp/col"
+    grep -v ':' "$tmp/T3/Channel/T3.00$k" | cmp -s - "$tmp/col" && pass || flunk "channel $k: samples differ from the CSV's"
+done
+$cs severity "$tmp/T3" --json >"$tmp/t3.json" && grep -q '"asi": [0-9]' "$tmp/t3.json" && pass || flunk "the folder reads back"
 
 # --- replay --vs-standard
 $cs replay --vs-standard $rec > "$tmp/vs.txt" || flunk "vs-standard failed"

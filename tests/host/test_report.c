@@ -16,17 +16,12 @@
 
 static char page[1 << 20];
 
-static const char *read_page(const char *dir)
+
+static const char *page_of(const char *dir)
 {
     char path[512];
     snprintf(path, sizeof path, "%s/index.html", dir);
-    FILE *f = fopen(path, "rb");
-    page[0] = 0;
-    if (!f) return page;
-    size_t n = fread(page, 1, sizeof page - 1, f);
-    page[n] = 0;
-    fclose(f);
-    return page;
+    return check_read_file(path, page, sizeof page);
 }
 
 static int count(const char *s, const char *what)
@@ -94,7 +89,7 @@ int main(void)
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         result(&r, &p, cases[c].v0, cases[c].v1, cases[c].x0, cases[c].x1);
         CHECK(report_diagnose(dir, &id, NULL, &p, &r, NULL, 0, err, sizeof err) == 0, "report %zu: %s", c, err);
-        const char *s = read_page(dir);
+        const char *s = page_of(dir);
         CHECK((strstr(s, "makes the velocity fit worse") != NULL) == cases[c].vel, "case %zu: velocity warning %s", c,
               cases[c].vel ? "shown" : "absent");
         CHECK((strstr(s, "makes the crush fit worse") != NULL) == cases[c].crush, "case %zu: crush warning %s", c,
@@ -107,13 +102,13 @@ int main(void)
     r.best = -1;
     r.finding = "none";
     CHECK(report_diagnose(dir, &id, NULL, &p, &r, NULL, 0, err, sizeof err) == 0, "report, no finding");
-    CHECK(!strstr(read_page(dir), "fit worse"), "no finding: no warning");
+    CHECK(!strstr(page_of(dir), "fit worse"), "no finding: no warning");
 
     /* the validation channels' hook: one more plot each, named */
     result(&r, &p, 1, 0.5, 1, 0.5);
     rpt_channel_t val[2] = {{"occupant chest x", "g", a[0], a[3]}, {"barrier force", "kN", a[3], a[0]}};
     CHECK(report_diagnose(dir, &id, NULL, &p, &r, val, 2, err, sizeof err) == 0, "report with validation channels");
-    const char *s = read_page(dir);
+    const char *s = page_of(dir);
     CHECK(count(s, "<div class=\"plot\"") == 6, "two validation plots (%d plots)", count(s, "<div class=\"plot\""));
     CHECK(strstr(s, "Validation: occupant chest x") && strstr(s, "Validation: barrier force"), "validation plots named");
 

@@ -4,13 +4,16 @@
  *
  * A DIR is searched down its tree for records: *.EV5, *.csv and *.mme files;
  * a folder holding a .mme file is one ISO-MME test (not searched further).
- * Each record is worked in a process of its own (fork; at most N at once):
- * a record that fails, even one that crashes its process, fails in its row
- * alone, and the rows come out in the order of the input whatever N is.
- * The worker sends its row to the parent through a pipe as one write of a
- * fixed-size struct (atomic: at most PIPE_BUF bytes). On a terminal a
- * progress line goes to stderr. Exit 0, or 1 when a record failed (the
- * summary is complete all the same, the failure in its row's status).
+ * With --channel SEL every channel SEL names is a row of its own (a glob
+ * may name many); without, the test's vehicle x channel. Each record is
+ * worked in a process of its own (fork; at most N at once): a record that
+ * fails, even one that crashes its process, fails in its row alone, and the
+ * rows come out in the order of the input whatever N is. The worker writes
+ * its rows (fixed-size structs) into an unlinked temporary file the parent
+ * made for it, and the parent reads them once the worker has exited. On a
+ * terminal a progress line goes to stderr. Exit 0, or 1 when a record
+ * failed (the summary is complete all the same, the failure in its row's
+ * status).
  */
 #include <dirent.h>
 #include <errno.h>
@@ -23,6 +26,7 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
+#include "cli/cli.h"
 #include "cli/cmd.h"
 #include "cli/run.h"
 #include "diagnose/diagnose.h"
@@ -113,39 +117,45 @@ static const char *const field_name[F_N] = {
 typedef struct {
     int ok;                  /* 1 done; 0 failed (why in status) */
     double f[F_N];           /* NaN: unknown */
-    char test[128], channel[24], asi_class[8], finding[40];
+    char test[128], setup[160], channel[40], asi_class[8], finding[40];
     char status[1100];
 } row_t;
 
 typedef struct {
     int fit, diagnose;
-    cli_rec_t ro;
+    rec_opts_t ro;
 } batch_opts_t;
 
-static void row_work(row_t *w, const char *path, const batch_opts_t *o)
+static void row_clear(row_t *w)
 {
-    char err[1024];
-    record_t rec;
     memset(w, 0, sizeof *w);
     for (int k = 0; k < F_N; k++) w->f[k] = NAN;
-    if (record_read(&rec, path, err, sizeof err) != 0) {
-        snprintf(w->status, sizeof w->status, "failed: %s", err);
-        return;
-    }
-    if (o->ro.mass_kg > 0) rec.mass_kg = o->ro.mass_kg;
-    if (o->ro.v0_kmh > 0) rec.v0_kmh = o->ro.v0_kmh;
-    snprintf(w->test, sizeof w->test, "%s", rec.name);
-    snprintf(w->channel, sizeof w->channel, "x");
-    w->f[F_MASS] = rec.mass_kg > 0 ? rec.mass_kg : NAN;
-    w->f[F_V0] = rec.v0_kmh > 0 ? rec.v0_kmh : NAN;
-    w->f[F_RATE] = 1.0 / rec.dt_s;
-    w->f[F_SAMPLES] = (double)rec.n;
+}
+
+/* The row of one channel, r. */
+static void row_work(row_t *w, const record_t *r, const batch_opts_t *o)
+{
+    char err[1024];
+    row_clear(w);
+    snprintf(w->test, sizeof w->test, "%s", r->name);
+    record_setup_text(r, w->setup, sizeof w->setup);
+    if (r->chan.number > 0) snprintf(w->channel, sizeof w->channel, "%d %s", r->chan.number, r->chan.code);
+    else snprintf(w->channel, sizeof w->channel, "%s", *r->chan.code ? r->chan.code : "x");
+    w->f[F_MASS] = r->mass_kg > 0 ? r->mass_kg : NAN;
+    w->f[F_V0] = r->v0_kmh > 0 ? r->v0_kmh : NAN;
+    w->f[F_RATE] = 1.0 / r->dt_s;
+    w->f[F_SAMPLES] = (double)r->n;
     sev_opts_t so;
     sev_opts_default(&so);
     sev_result_t s;
-    if (sev_compute(&s, &rec, &so, err, sizeof err) != 0) {
+    if (r->chan.quantity != REC_Q_ACCEL) {
+        w->ok = 1;
+        snprintf(w->status, sizeof w->status, "skipped: not an acceleration (%s in %s): no figures", r->chan.code,
+                 r->chan.unit);
+        return;
+    }
+    if (sev_compute(&s, r, &so, err, sizeof err) != 0) {
         snprintf(w->status, sizeof w->status, "failed: %s", err);
-        record_free(&rec);
         return;
     }
     const sev_fig_t *fig[] = {&s.asi, &s.thiv_kmh, &s.phd_g, &s.oiv_ms, &s.ora_g, &s.delta_v_kmh, &s.max_crush_m,
@@ -160,7 +170,7 @@ static void row_work(row_t *w, const char *path, const batch_opts_t *o)
         fit_opts_t fo;
         fit_result_t res;
         memset(&fo, 0, sizeof fo);
-        if (pulse_prepare(&p, &rec, &po, err, sizeof err) == 0) {
+        if (pulse_prepare(&p, r, &po, err, sizeof err) == 0) {
             fit_model_start(&fo.model, model_kind("pwlpm"), &p);
             fo.ch[0] = &p;
             fo.seed = 1;
@@ -179,7 +189,7 @@ static void row_work(row_t *w, const char *path, const batch_opts_t *o)
     if (o->diagnose && w->ok) {
         diag_pulse_t dp;
         diag_result_t dr;
-        if (diag_pulse_make(&dp, &rec, rec.mass_kg, rec.v0_kmh, err, sizeof err) != 0) {
+        if (diag_pulse_make(&dp, r, r->mass_kg, r->v0_kmh, err, sizeof err) != 0) {
             w->ok = 0;
             snprintf(w->status, sizeof w->status, "failed: diagnose: %s", err);
         } else {
@@ -193,75 +203,120 @@ static void row_work(row_t *w, const char *path, const batch_opts_t *o)
             diag_pulse_free(&dp);
         }
     }
-    record_free(&rec);
+}
+
+/* The worker: every row of the record at path into f. */
+static void work_record(FILE *f, const char *path, const batch_opts_t *o)
+{
+    char err[1024];
+    row_t w;
+    if (o->ro.channel) {
+        rec_set_t set;
+        if (record_read_set(&set, path, &o->ro.channel, 1, &o->ro, err, sizeof err) != 0) {
+            row_clear(&w);
+            snprintf(w.status, sizeof w.status, "failed: %s", err);
+            fwrite(&w, sizeof w, 1, f);
+            return;
+        }
+        for (int k = 0; k < set.n; k++) {
+            row_work(&w, &set.rec[k], o);
+            fwrite(&w, sizeof w, 1, f);
+        }
+        rec_set_free(&set);
+        return;
+    }
+    record_t rec;
+    if (record_read_opts(&rec, path, &o->ro, err, sizeof err) != 0) {
+        row_clear(&w);
+        snprintf(w.status, sizeof w.status, "failed: %s", err);
+    } else {
+        row_work(&w, &rec, o);
+        record_free(&rec);
+    }
+    fwrite(&w, sizeof w, 1, f);
 }
 
 /* ---- the workers --------------------------------------------------------- */
 
 typedef struct {
+    row_t *row;   /* the rows of one input */
+    int n;
+} rows_t;
+
+typedef struct {
     pid_t pid;
-    int fd, index;
+    FILE *out;    /* the worker's rows, an unlinked temporary file */
+    int index;
 } worker_t;
 
-static void collect(worker_t *w, int status, row_t *row)
+/* One failed row saying why (the worker could not give its rows). */
+static void failed_row(rows_t *r, const char *fmt, int v, const char *what)
 {
-    ssize_t got = read(w->fd, row, sizeof *row);
-    close(w->fd);
-    w->pid = 0;
-    if (got == (ssize_t)sizeof *row && WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
-    memset(row, 0, sizeof *row);
-    for (int k = 0; k < F_N; k++) row->f[k] = NAN;
-    if (WIFSIGNALED(status))
-        snprintf(row->status, sizeof row->status, "failed: the worker was killed by signal %d (%s)", WTERMSIG(status),
-                 strsignal(WTERMSIG(status)));
-    else
-        snprintf(row->status, sizeof row->status, "failed: the worker exited %d without a row",
-                 WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+    free(r->row);
+    r->row = malloc(sizeof *r->row);
+    r->n = r->row ? 1 : 0;
+    if (!r->row) return;
+    row_clear(r->row);
+    snprintf(r->row->status, sizeof r->row->status, fmt, v, what);
 }
 
-static void progress(int tty, int done, int n, int failed, double t0)
+static void collect(worker_t *w, int status, rows_t *r)
 {
-    if (!tty) return;
+    r->n = 0;
+    r->row = NULL;
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+        rewind(w->out);
+        row_t one;
+        while (fread(&one, sizeof one, 1, w->out) == 1) {
+            row_t *p = realloc(r->row, (size_t)(r->n + 1) * sizeof *p);
+            if (!p) break;
+            r->row = p;
+            r->row[r->n++] = one;
+        }
+    }
+    if (WIFSIGNALED(status))
+        failed_row(r, "failed: the worker was killed by signal %d (%s)", WTERMSIG(status), strsignal(WTERMSIG(status)));
+    else if (r->n == 0)
+        failed_row(r, "failed: the worker exited %d without a row%s", WIFEXITED(status) ? WEXITSTATUS(status) : -1, "");
+    fclose(w->out);
+    w->pid = 0;
+}
+
+static double seconds(void)
+{
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
-    fprintf(stderr, "\rbatch: %d of %d done, %d failed, %.1f s", done, n, failed,
-            (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec - t0);
-    if (done == n) fprintf(stderr, "\n");
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 /* Work every record with up to j processes; rows[i] for list[i]. 0, or -1
- * (fork or pipe failed: err). */
-static int run_all(const list_t *l, const batch_opts_t *o, int j, row_t *rows, int *failed, char *err, size_t errlen)
+ * (fork or a temporary file failed: err). */
+static int run_all(const list_t *l, const batch_opts_t *o, int j, rows_t *rows, int *failed, char *err, size_t errlen)
 {
     worker_t *w = calloc((size_t)j, sizeof *w);
     if (!w) { snprintf(err, errlen, "out of memory"); return -1; }
     int next = 0, running = 0, done = 0, tty = isatty(2), rc = 0;
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    double t0 = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+    double t0 = seconds();
     *failed = 0;
     fflush(NULL);   /* nothing buffered is written twice by a child */
     while (done < l->n) {
         while (running < j && next < l->n && rc == 0) {
-            int fd[2], k = 0;
+            int k = 0;
             while (w[k].pid) k++;
-            if (pipe(fd) != 0) { snprintf(err, errlen, "pipe: %s", strerror(errno)); rc = -1; break; }
+            FILE *t = tmpfile();
+            if (!t) { snprintf(err, errlen, "temporary file: %s", strerror(errno)); rc = -1; break; }
             pid_t pid = fork();
             if (pid < 0) {
                 snprintf(err, errlen, "fork: %s", strerror(errno));
-                close(fd[0]), close(fd[1]);
+                fclose(t);
                 rc = -1;
                 break;
             }
-            if (pid == 0) {   /* the worker: one record, one write, gone */
-                close(fd[0]);
-                row_t r;
-                row_work(&r, l->path[next], o);
-                ssize_t put = write(fd[1], &r, sizeof r);
-                _exit(put == (ssize_t)sizeof r ? 0 : 1);
+            if (pid == 0) {   /* the worker: one record, its rows, gone */
+                work_record(t, l->path[next], o);
+                _exit(fflush(t) == 0 && !ferror(t) ? 0 : 1);
             }
-            close(fd[1]);
-            w[k] = (worker_t){pid, fd[0], next++};
+            w[k] = (worker_t){pid, t, next++};
             running++;
         }
         if (running == 0) break;
@@ -270,10 +325,12 @@ static int run_all(const list_t *l, const batch_opts_t *o, int j, row_t *rows, i
         if (pid < 0) { if (errno == EINTR) continue; snprintf(err, errlen, "wait: %s", strerror(errno)); rc = -1; break; }
         for (int k = 0; k < j; k++)
             if (w[k].pid == pid) {
-                collect(&w[k], status, &rows[w[k].index]);
-                *failed += !rows[w[k].index].ok;
+                rows_t *r = &rows[w[k].index];
+                collect(&w[k], status, r);
+                for (int q = 0; q < r->n; q++) *failed += !r->row[q].ok;
                 running--, done++;
-                progress(tty, done, l->n, *failed, t0);
+                if (tty) fprintf(stderr, "\rbatch: %d of %d done, %d failed, %.1f s%s", done, l->n, *failed,
+                                 seconds() - t0, done == l->n ? "\n" : "");
             }
     }
     free(w);
@@ -293,16 +350,19 @@ static void csv_field(FILE *f, const char *s)
     fputc('"', f);
 }
 
-static void write_summary(FILE *f, const list_t *l, const row_t *rows)
+static void write_summary(FILE *f, const list_t *l, const rows_t *rows)
 {
-    fprintf(f, "file,test,channel");
+    fprintf(f, "file,test,setup,channel");
     for (int k = 0; k < F_N; k++) fprintf(f, ",%s%s", field_name[k], k == F_ASI ? ",asi_class" : "");
     fprintf(f, ",finding,status\n");
-    for (int i = 0; i < l->n; i++) {
-        const row_t *r = &rows[i];
+    for (int i = 0; i < l->n; i++)
+        for (int q = 0; q < rows[i].n; q++) {
+        const row_t *r = &rows[i].row[q];
         csv_field(f, l->path[i]);
         fputc(',', f);
         csv_field(f, r->test);
+        fputc(',', f);
+        csv_field(f, r->setup);
         fputc(',', f);
         csv_field(f, r->channel);
         for (int k = 0; k < F_N; k++) {
@@ -330,7 +390,7 @@ int cmd_batch(int argc, char **argv)
         CLI_FLAG("--diagnose", &o.diagnose, "diagnose each record: the finding in the row"),
         CLI_PATH("--output", "-o", "OUT", &out, "-: standard output", "the summary (CSV, one row per record)"),
         CLI_END};
-    const cli_opt_t rec_opts[] = {CLI_RECORD_OPTS(&o.ro), CLI_END};
+    const cli_opt_t rec_opts[] = {CLI_RECORD_OPTS(&o.ro), CLI_END};   /* --channel SEL: a row per channel */
     const cli_cmd_t cmd = {"batch", "DIR|FILE... [options]",
                            "A test series: one summary row per record (identity, severity, fit RMSE, finding).", opts, 1,
                            BATCH_MAX_FILES, operand,
@@ -358,7 +418,7 @@ int cmd_batch(int argc, char **argv)
             return cli_fail("batch", CS_EXIT_INPUT, "out of memory");
         }
     }
-    row_t *rows = calloc((size_t)l.n, sizeof *rows);
+    rows_t *rows = calloc((size_t)l.n, sizeof *rows);
     int failed = 0;
     if (!rows || run_all(&l, &o, jobs, rows, &failed, err, sizeof err) != 0) {
         free(rows);
@@ -370,7 +430,7 @@ int cmd_batch(int argc, char **argv)
         write_summary(f.f, &l, rows);
         rc = out_close(&f, err, sizeof err);
     }
-    for (int i = 0; i < l.n; i++) free(l.path[i]);
+    for (int i = 0; i < l.n; i++) free(l.path[i]), free(rows[i].row);
     free(l.path);
     free(rows);
     if (rc) return cli_fail("batch", CS_EXIT_OUTPUT, err);

@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include "cli/cli.h"
 #include "cli/cmd.h"
 #include "cli/run.h"
 #include "io/out.h"
@@ -176,23 +177,24 @@ int cmd_diagnose(int argc, char **argv)
     const char *file = NULL, *report = NULL, *out = NULL, *occupant = NULL, *start = NULL;
     double occ_kg = OCC_DEFAULT_KG;
     int json = 0;
-    cli_rec_t ro = {0};
+    rec_opts_t ro = {0};
+    static const rec_opts_t occupant_channel = {.force = 1};   /* an occupant's channel is not the vehicle's */
     const cli_opt_t opts[] = {
         CLI_FLAG("--json", &json, "the diagnosis as one JSON object instead of text"),
         CLI_REPORT(&report),
         CLI_PATH("--out", NULL, "DIR", &out, "none", "write base.model and augmented.model into DIR"),
         CLI_PATH("--occupant", NULL, "FILE", &occupant, "none",
                  "the occupant's channel (same rate and time base): restraint_slack is tested too"),
-        CLI_NUM("--occupant-kg", "KG", &occ_kg, 1, 1e4, "kg", NULL, "the occupant's mass"),
+        CLI_CALL("--occupant-kg", "KG", &occ_kg, cli_parse_mass, "kg", CLI_STRINGIFY(OCC_DEFAULT_KG),
+                 "the occupant's mass"),
         CLI_PATH("--start", NULL, "MODEL", &start, "none", "one more start for its kind's fit (a model file)"),
         CLI_END};
     const cli_opt_t rec_opts[] = {CLI_RECORD_OPTS(&ro), CLI_END};
     const cli_cmd_t cmd = {"diagnose", "FILE [options]",
                            "Fit the base model, locate the mismatch, test the catalogue, name the physics missing.",
-                           opts, 1, 1, &file, "Exit 0 whether or not something is found.\n", rec_opts};
+                           opts, 1, 1, &file, "Exit 0 whether or not something is found. " CLI_RECORD_MORE, rec_opts};
     int rc = cli_parse(&cmd, argc, argv);
     if (rc != CLI_RUN) return rc;
-    double mass = ro.mass_kg, v0 = ro.v0_kmh;
 
     char err[1024];
     if ((out && out_dir_ready(out, err, sizeof err)) || (report && out_dir_ready(report, err, sizeof err)))
@@ -203,10 +205,8 @@ int cmd_diagnose(int argc, char **argv)
         return CS_EXIT_INPUT;
     }
     record_t rec;
-    if (cli_read_record("diagnose", &rec, file, NULL)) return CS_EXIT_INPUT;
+    if (cli_read("diagnose", &rec, file, &ro)) return CS_EXIT_INPUT;
     diag_pulse_t p;
-    if (mass > 0) rec.mass_kg = mass;
-    if (v0 > 0) rec.v0_kmh = v0;
     rc = diag_pulse_make(&p, &rec, rec.mass_kg, rec.v0_kmh, err, sizeof err);
     sev_result_t sev;    /* the report reads the figures beside the diagnosis */
     sev_opts_t so;
@@ -216,11 +216,13 @@ int cmd_diagnose(int argc, char **argv)
     if (rc) { record_free(&rec); fprintf(stderr, "crashsim diagnose: %s\n", err); return CS_EXIT_INPUT; }
     if (occupant) {
         record_t occ;
-        rc = record_read(&occ, occupant, err, sizeof err);
-        if (!rc) {
-            rc = diag_occ_add(&p, &occ, occ_kg, err, sizeof err);
-            record_free(&occ);
+        if (cli_read("diagnose", &occ, occupant, &occupant_channel)) {
+            diag_pulse_free(&p);
+            record_free(&rec);
+            return CS_EXIT_INPUT;
         }
+        rc = diag_occ_add(&p, &occ, occ_kg, err, sizeof err);
+        record_free(&occ);
         if (rc) {
             fprintf(stderr, "crashsim diagnose: %s\n", err);
             diag_pulse_free(&p);

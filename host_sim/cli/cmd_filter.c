@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "cli/cli.h"
 #include "cli/cmd.h"
 #include "cli/run.h"
 #include "io/mme_write.h"
@@ -48,8 +49,15 @@ static int write_mme(const char *dir, const record_t *r, double *const ch[REC_CH
     int n = 0;
     for (int k = 0; k < REC_CHANNELS; k++) {
         if (!ch[k]) continue;
-        snprintf(c[n].code, sizeof c[n].code, "10VEHC000000%s%c", dim[k], mme_filter_letter(cfc));
-        snprintf(names[n], sizeof names[n], "%s, CFC %d", what[k], cfc);
+        /* an ISO-MME input keeps its channel's code (its axis for y, z); others get the vehicle's */
+        if (strlen(r->chan.code) == 16 && k != REC_YAW) {
+            memcpy(c[n].code, r->chan.code, 17);
+            c[n].code[14] = "XYZ"[k];
+        } else {
+            snprintf(c[n].code, sizeof c[n].code, "10VEHC000000%s?", dim[k]);
+        }
+        c[n].code[15] = mme_filter_letter(cfc);
+        snprintf(names[n], sizeof names[n], "%s, CFC %d", k == REC_AX && *r->chan.what ? r->chan.what : what[k], cfc);
         c[n].name = names[n];
         c[n].unit = k == REC_YAW ? "deg/s" : "g";
         c[n].y = ch[k];
@@ -65,7 +73,7 @@ int cmd_filter(int argc, char **argv)
     static const int classes[] = {60, 180, 600, 1000};
     const char *path = NULL, *out = "-", *report = NULL;
     int k = -1, iso = 0, mme = 0;
-    cli_rec_t ro = {0};
+    rec_opts_t ro = {0};
     const cli_opt_t opts[] = {
         {"--cfc", NULL, "60|180|600|1000", CLI_WORD_T, &k, 0, 0, "60|180|600|1000", "Hz", "none: required",
          "the channel frequency class (SAE J211-1)", NULL},
@@ -78,7 +86,7 @@ int cmd_filter(int argc, char **argv)
     const cli_cmd_t cmd = {"filter", "--cfc N FILE [options]",
                            "The phaseless SAE J211-1 filter on every channel of a recording, on its time base.",
                            opts, 1, 1, &path,
-                           "Output CSV: time_s,accel_g[,ay_g,az_g][,yaw_dps]. A rate below 10 x CFC is refused.\n",
+                           "Output CSV: time_s,accel_g[,ay_g,az_g][,yaw_dps]. A rate below 10 x CFC is refused. " CLI_RECORD_MORE,
                            rec_opts};
     int rc = cli_parse(&cmd, argc, argv);
     if (rc != CLI_RUN) return rc;
@@ -97,7 +105,7 @@ int cmd_filter(int argc, char **argv)
         return cli_fail("filter", CS_EXIT_OUTPUT, err);
 
     record_t r;
-    if (cli_read_record("filter", &r, path, &ro) != 0) return CS_EXIT_INPUT;
+    if (cli_read("filter", &r, path, &ro) != 0) return CS_EXIT_INPUT;
     double fs = 1.0 / r.dt_s;
     if (!(fs >= 10.0 * cfc)) {
         fprintf(stderr, "crashsim filter: %s: sampling rate %.6g Hz is too low for CFC %d "

@@ -34,6 +34,8 @@ static void progress(void *pctx, const char *stage, long evals, double best)
     fprintf(stderr, "\rfit: %-5s %7ld evaluations, objective %-12.6g", stage, evals, best);
 }
 
+static const rec_opts_t occupant_channel = {.force = 1};   /* an occupant's channel is not the vehicle's */
+
 static const char *const mnames[] = {"default", "ga", "de", "cmaes", "nm", "lm"};
 
 /* --weights A,V,X: three numbers >= 0, not all zero (cli_opt_t parse). */
@@ -67,7 +69,7 @@ int cmd_fit(int argc, char **argv)
     int json = 0, method = FIT_DEFAULT, obj = 0, eq_seeds = 0, k_cfc = 0, substeps = 1;
     double seed = 1, evals = 0, t_end = 0, t_mass = 0, t_v0 = -1;
     double w[3] = {1, 0, 0};
-    cli_rec_t ro = {0};
+    rec_opts_t ro = {0};   /* the main FILE's; --occupant and --target files are read as they are */
     const cli_opt_t opts[] = {
         CLI_STR("--model", NULL, "NAME", &kind_name, "none: required", "the model kind to fit (pwlpm, msd1, ...)"),
         CLI_PATH("--output", "-o", "MODEL", &out, "none", "write the fitted model file (- = standard output, then no summary)"),
@@ -94,11 +96,11 @@ int cmd_fit(int argc, char **argv)
     const cli_cmd_t cmd = {"fit", "--model NAME FILE [options]",
                            "Calibrate a model kind to a recording and write the model file.", opts, 1, 1, &file,
                            "CFC 60 (--cfc), pre-impact mean removed; deterministic per --seed. Progress goes to\n"
-                           "standard error when it is a terminal.\n", rec_opts};
+                           "standard error when it is a terminal. " CLI_RECORD_MORE, rec_opts};
     int rc = cli_parse(&cmd, argc, argv);
     if (rc != CLI_RUN) return rc;
     int n_set = sets.n, objective = obj == 0 ? FIT_AUTO : obj == 1 ? FIT_L2 : FIT_L1;
-    double cfc = classes[k_cfc], mass = ro.mass_kg, v0 = ro.v0_kmh;
+    double cfc = classes[k_cfc];
     if (seed != floor(seed)) {
         fprintf(stderr, "crashsim fit: --seed: '%.17g' is not a whole number\n", seed);
         return CS_EXIT_USAGE;
@@ -143,8 +145,8 @@ int cmd_fit(int argc, char **argv)
     memset(&o, 0, sizeof o);
     const char *files[2] = {file, occ ? occ : tgt};
     for (int c = 0; c < n_ch; c++)
-        if (cli_read_record("fit", &rec[c], files[c], NULL)) goto done;
-    pulse_opts_t po = {REC_AX, (int)cfc, t_end, v0, 0, mass};
+        if (cli_read("fit", &rec[c], files[c], c == 0 ? &ro : occ ? &occupant_channel : NULL)) goto done;
+    pulse_opts_t po = {REC_AX, (int)cfc, t_end, 0, 0, 0};
     if (pulse_prepare(&pul[0], &rec[0], &po, err, sizeof err)) {
         fprintf(stderr, "crashsim fit: %s: %s\n", file, err);
         goto done;
@@ -269,8 +271,9 @@ int cmd_fit(int argc, char **argv)
         }
         printf("}\n");
     } else {
-        printf("%s fitted to %s (%s), %s, %ld evaluations in %.3f s\n", kind->name, file, pul[0].name,
-               mnames[method], res.evals, res.seconds);
+        char setup[400];
+        printf("%s fitted to %s (%s), %s, %ld evaluations in %.3f s\nset-up: %s\n", kind->name, file, pul[0].name,
+               mnames[method], res.evals, res.seconds, record_setup_text(&rec[0], setup, sizeof setup));
         for (int i = 0; i < kind->n_params; i++)
             printf("  %-12s %.6g%s\n", kind->params[i].name, res.model.p[i], o.free_mask >> i & 1 ? "" : "  (input)");
         for (int c = 0; c < n_ch; c++) {

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "cli/cli.h"
 #include "cli/cmd.h"
 #include "cli/run.h"
 #include "io/json_out.h"

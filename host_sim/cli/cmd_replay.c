@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "cli/cli.h"
 #include "cli/cmd.h"
 #include "cli/run.h"
 #include "io/out.h"
@@ -22,7 +23,7 @@ int cmd_replay(int argc, char **argv)
 {
     const char *path = NULL, *model_path = NULL, *report = NULL;
     int json = 0, realtime = 0, vs = 0;
-    cli_rec_t ro = {0};
+    rec_opts_t ro = {0};
     const cli_opt_t opts[] = {
         CLI_FLAG("--json", &json, "the report as one JSON line (keys in hal/report.h) instead of text"),
         CLI_FLAG("--realtime", &realtime, "pace the samples at the recording's rate"),
@@ -34,7 +35,7 @@ int cmd_replay(int argc, char **argv)
     const cli_opt_t rec_opts[] = {CLI_RECORD_OPTS(&ro), CLI_END};
     const cli_cmd_t cmd = {"replay", "FILE [options]",
                            "Run the firmware logger core over a recording through the host HAL.", opts, 1, 1, &path,
-                           "FILE: CSV (time_s,accel_g[,ay_g,az_g]), NHTSA .EV5/.NNN, ISO-MME folder or .mme\n",
+                           "FILE: CSV, NHTSA .EV5/.NNN, ISO-MME folder or .mme; " CLI_RECORD_MORE,
                            rec_opts};
     int rc = cli_parse(&cmd, argc, argv);
     if (rc != CLI_RUN) return rc;
@@ -46,7 +47,7 @@ int cmd_replay(int argc, char **argv)
     if (model_path && predict_model_load(model_path, &model, err, sizeof err) != 0) {
         return cli_fail("replay", CS_EXIT_INPUT, err);
     }
-    if (cli_read_record("replay", &rec, path, &ro) != 0) return CS_EXIT_INPUT;
+    if (cli_read("replay", &rec, path, &ro) != 0) return CS_EXIT_INPUT;
     if (vs) {
         rc = vs_standard_cmd(&rec, json);
         record_free(&rec);
@@ -82,10 +83,12 @@ int cmd_replay(int argc, char **argv)
         }
     }
     fputs(out, stdout);
-    if (!json) {
+    if (!json) {   /* the report is the target's, byte for byte; the host adds after it */
+        char setup[400];
         size_t dropped;
         const char *console = hal_host_console(&dropped);
         if (*console) printf("\nLogger console (what the firmware wrote through hal_out_write)\n%s", console);
+        printf("\nTest set-up (the record's header; options override)\n  %s\n", record_setup_text(&rec, setup, sizeof setup));
     }
     record_free(&rec);
     return 0;

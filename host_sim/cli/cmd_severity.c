@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "cli/cli.h"
 #include "cli/cmd.h"
 #include "cli/run.h"
 #include "io/record.h"
@@ -18,8 +19,17 @@ static void print_json(const sev_result_t *s, const record_t *rec)
 {
     sev_row_t r[SEV_MAX_ROWS];
     int n = sev_rows(s, r);
+    char setup[400];
     printf("{\"file\": ");
     json_put_str(stdout, rec->name);
+    printf(", \"setup\": {\"test\": \"%s\", \"barrier\": \"%s\", \"mass_kg\": ", rec_test_name(rec->setup.test),
+           rec_barrier_name(rec->setup.barrier));
+    json_put_num(stdout, rec->mass_kg > 0 ? rec->mass_kg : NAN);
+    printf(", \"other_kg\": ");
+    json_put_num(stdout, rec->setup.other_kg > 0 ? rec->setup.other_kg : NAN);
+    printf(", \"text\": ");
+    json_put_str(stdout, record_setup_text(rec, setup, sizeof setup));
+    printf("}");
     printf(", \"asi_method\": %d", s->asi_method);
     for (int i = 0; i < n; i++) {
         printf(", \"%s\": ", r[i].key);
@@ -61,7 +71,8 @@ static void print_text(const sev_result_t *s, const record_t *rec)
 {
     sev_row_t r[SEV_MAX_ROWS];
     int n = sev_rows(s, r);
-    printf("%s\n", rec->name);
+    char setup[400];
+    printf("%s\n  %-20s %s\n", rec->name, "set-up", record_setup_text(rec, setup, sizeof setup));
     printf("  %-20s %s\n", "asi method", s->asi_method == 2010 ? "EN 1317-1:2010 (CFC 180 + 13 Hz phaseless Butterworth)"
                                                                  : "EN 1317-1:1998 (CFC 180 + 50 ms moving mean)");
     for (int i = 0; i < n; i++) {
@@ -84,7 +95,7 @@ int cmd_severity(int argc, char **argv)
 {
     const char *path = NULL, *report = NULL;
     int json = 0, method = 0;
-    cli_rec_t ro = {0};
+    rec_opts_t ro = {0};
     sev_opts_t o;
     sev_opts_default(&o);
     const cli_opt_t opts[] = {
@@ -97,7 +108,7 @@ int cmd_severity(int argc, char **argv)
     const cli_opt_t rec_opts[] = {CLI_RECORD_OPTS(&ro), CLI_END};
     const cli_cmd_t cmd = {"severity", "FILE [options]",
                            "The EN 1317 / MASH / SAE J211 severity figures of a recording.", opts, 1, 1, &path,
-                           "Unknown figures are null in JSON (\"-\" in text) with the reason in null_reasons.\n",
+                           "Unknown figures are null in JSON (\"-\" in text) with the reason in null_reasons. " CLI_RECORD_MORE,
                            rec_opts};
     int rc = cli_parse(&cmd, argc, argv);
     if (rc != CLI_RUN) return rc;
@@ -106,7 +117,7 @@ int cmd_severity(int argc, char **argv)
     record_t rec;
     char err[1024];
     if (report && out_dir_ready(report, err, sizeof err)) return cli_fail("severity", CS_EXIT_OUTPUT, err);
-    if (cli_read_record("severity", &rec, path, &ro) != 0) return CS_EXIT_INPUT;
+    if (cli_read("severity", &rec, path, &ro) != 0) return CS_EXIT_INPUT;
     sev_result_t s;
     if (sev_compute(&s, &rec, &o, err, sizeof err) != 0) {
         record_free(&rec);

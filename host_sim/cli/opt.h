@@ -64,19 +64,13 @@ typedef struct {
 #define CLI_WORD(name, words, dst, unit, help) {name, NULL, words, CLI_WORD_T, dst, 0, 0, words, unit, NULL, help, NULL}
 #define CLI_LIST(name, arg, dst, help) {name, NULL, arg, CLI_LIST_T, dst, 0, 0, NULL, "-", "none", help, NULL}
 #define CLI_CALL(name, arg, dst, fn, unit, dflt, help) {name, NULL, arg, CLI_CALL_T, dst, 0, 0, NULL, unit, dflt, help, fn}
+#define CLI_STRINGIFY_(x) #x
+#define CLI_STRINGIFY(x) CLI_STRINGIFY_(x)   /* a default from its macro: CLI_STRINGIFY(OCC_DEFAULT_KG) */
 #define CLI_END {NULL, NULL, NULL, 0, NULL, 0, 0, NULL, NULL, NULL, NULL, NULL}
 
 /* Options every command that writes files shares. */
 #define CLI_REPORT(dst) CLI_PATH("--report", NULL, "DIR", dst, "none", \
         "write an HTML report with SVG plots into DIR (index.html; no script, font or network)")
-
-/* What the record options (CLI_RECORD_OPTS) set: overrides of the header. */
-typedef struct {
-    double mass_kg, v0_kmh;     /* > 0: given */
-} cli_rec_t;
-#define CLI_RECORD_OPTS(r)                                                                               \
-    CLI_NUM("--mass", "KG", &(r)->mass_kg, 1, 1e6, "kg", "the record's", "vehicle mass (test weight)"), \
-    CLI_NUM("--v0", "KMH", &(r)->v0_kmh, 0.1, 400, "km/h", "the record's", "impact speed")
 
 typedef struct {
     const char *name;           /* "severity" */

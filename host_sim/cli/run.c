@@ -9,15 +9,6 @@ int cli_fail(const char *cmd, int status, const char *msg)
     return status;
 }
 
-int cli_read_record(const char *cmd, record_t *r, const char *path, const cli_rec_t *o)
-{
-    char err[1024];
-    if (record_read(r, path, err, sizeof err) != 0) return cli_fail(cmd, -1, err);
-    if (o && o->mass_kg > 0) r->mass_kg = o->mass_kg;
-    if (o && o->v0_kmh > 0) r->v0_kmh = o->v0_kmh;
-    return 0;
-}
-
 void cli_mass_json(FILE *f, const sim_mass_t *m)
 {
     fprintf(f, "{\"name\": ");

@@ -1,15 +1,10 @@
-/* run.h - the steps every command takes around its work: read the record
- * with the command line's overrides, and print an error the one way. */
+/* run.h - the steps the commands share around their work: print an error
+ * the one way, a simulated mass as JSON. */
 #ifndef CLI_RUN_H
 #define CLI_RUN_H
 
-#include "cli/opt.h"
-#include "io/record.h"
+#include <stdio.h>
 #include "models/sim.h"
-
-/* Read path into r and apply o's overrides (o may be NULL). 0, or -1
- * after printing "crashsim CMD: the reader's error". */
-int cli_read_record(const char *cmd, record_t *r, const char *path, const cli_rec_t *o);
 
 /* "crashsim CMD: MSG" on stderr; returns status. */
 int cli_fail(const char *cmd, int status, const char *msg);

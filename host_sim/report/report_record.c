@@ -19,16 +19,22 @@ void rpt_identity(page_t *pg, const rpt_id_t *id)
     page_row(pg, "file|%s", id->source);
     const record_t *r = id->rec;
     if (r) {
+        char setup[400];
         page_row(pg, "test|%s", r->name);
+        page_row(pg, "set-up|%s", record_setup_text(r, setup, sizeof setup));
+        if (*r->chan.code || *r->chan.what)
+            page_row(pg, "channel|%s %s (%s)%s", r->chan.code, r->chan.what, r->chan.unit,
+                     r->axes >= 3 ? " with its y and z" : "");
         page_row(pg, "samples|%zu at %.6g Hz, t = %.6g to %.6g s", r->n, 1.0 / r->dt_s, r->t0_s,
                  record_time(r, r->n ? r->n - 1 : 0));
-        page_row(pg, "channels|x%s%s", r->axes >= 3 ? ", y, z" : "", r->ch[REC_YAW] ? ", yaw rate" : "");
+        if (r->missing) page_row(pg, "missing samples|%zu (interpolated)", r->missing);
         if (r->mass_kg > 0) page_row(pg, "vehicle mass|%.6g kg", r->mass_kg);
         else page_row(pg, "vehicle mass|unknown");
         if (r->v0_kmh > 0) page_row(pg, "impact speed|%.6g km/h", r->v0_kmh);
         else page_row(pg, "impact speed|unknown");
     }
     page_table_end(pg);
+    if (r && *r->warn) page_warn(pg, "%s", r->warn);
 }
 
 void rpt_fig_cell(char *buf, size_t n, const sev_fig_t *f, const char *unit)

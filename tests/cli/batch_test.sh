@@ -30,7 +30,7 @@ printf 'bad.csv\npulse.csv\nt1/v10146.EV5\nt2/v10146.EV5\nt3\n' | cmp -s - "$tmp
 grep "^$s/bad.csv," "$tmp/j1.csv" | grep -q ',failed: .*bad.csv:3: time_s `x` is not a finite number$' && pass \
     || flunk "bad row: $(grep bad.csv "$tmp/j1.csv")"
 [ "$(grep -c ',ok$' "$tmp/j1.csv")" -eq 4 ] && pass || flunk "four rows ok"
-grep -q "^$s/t3,\"t3, channel 10VEHC000000ACXD\"," "$tmp/j1.csv" && pass || flunk "the ISO-MME folder is one record: $(grep t3 "$tmp/j1.csv")"
+grep "^$s/t3," "$tmp/j1.csv" | grep -q ',1 10VEHC000000ACXD,1719,57.09,' && pass || flunk "the ISO-MME folder is one record: $(grep t3 "$tmp/j1.csv")"
 
 # the same bytes whatever -j is
 $cs batch "$s" -j 3 >"$tmp/j3.csv" 2>/dev/null
@@ -39,9 +39,9 @@ $cs batch --jobs=2 "$s/t2" "$s/pulse.csv" "$s/t1" >"$tmp/ops.csv" 2>/dev/null &&
 cut -d, -f1 "$tmp/ops.csv" | tail -n +2 | sed "s|$s/||" | tr '\n' ' ' | grep -qx 't2/v10146.EV5 pulse.csv t1/v10146.EV5 ' \
     && pass || flunk "operands in their order: $(cut -d, -f1 "$tmp/ops.csv")"
 
-# the row's figures are severity's for the same record (same print precision)
 col() { head -n 1 "$2" | tr ',' '\n' | grep -n "^$1$" | cut -d: -f1; }
-row=$(grep "^$s/t1/v10146.EV5," "$tmp/j1.csv" | sed 's/"[^"]*"/T/')
+# the row's figures are severity's for the same record (same print precision)
+row=$(grep "^$s/t1/v10146.EV5," "$tmp/j1.csv" | sed 's/"[^"]*"/T/g')
 $cs severity "$s/t1/v10146.EV5" --json >"$tmp/s.json"
 for k in asi delta_v_kmh max_crush_m olc_g hic15 clip3ms_g; do
     want=$(grep -o "\"$k\": [-0-9.e+]*" "$tmp/s.json" | head -n 1 | sed 's/.*: //')
@@ -53,7 +53,7 @@ done
 $cs batch --fit "$s/t1" -o "$tmp/fit.csv" >"$tmp/o" 2>/dev/null && [ ! -s "$tmp/o" ] && pass || flunk "--fit -o: exit or stdout"
 $cs fit --model pwlpm "$s/t1/v10146.EV5" --json >"$tmp/f.json" 2>/dev/null
 want=$(sed -E 's/.*"rmse_accel_g": ([-0-9.eE+]+).*/\1/' "$tmp/f.json")
-got=$(tail -n 1 "$tmp/fit.csv" | sed 's/"[^"]*"/T/' | cut -d, -f"$(col fit_rmse_g "$tmp/fit.csv")")
+got=$(tail -n 1 "$tmp/fit.csv" | sed 's/"[^"]*"/T/g' | cut -d, -f"$(col fit_rmse_g "$tmp/fit.csv")")
 awk -v a="$got" -v b="$want" 'BEGIN { exit !(a > 0 && (a - b) / b < 1e-5 && (b - a) / b < 1e-5) }' && pass \
     || flunk "--fit RMSE $got, fit says $want"
 
@@ -66,6 +66,17 @@ grep "^$s/pulse.csv," "$tmp/kill.csv" | grep -q "failed: the worker was killed b
 # a progress line on a terminal (script(1) gives the command one), none above
 script -qec "$cs batch $s/pulse.csv $s/t1 -o $tmp/tty.csv" /dev/null >"$tmp/tty.out" 2>&1
 grep -q "batch: 2 of 2 done, 0 failed" "$tmp/tty.out" && pass || flunk "no progress line on a terminal: $(cat "$tmp/tty.out")"
+
+# --channel: a row per channel a glob names (curves 93, 94, 99, 100: the rear seat crossmembers' x)
+full=tests/data/nhtsa-10146-full/v10146.EV5
+$cs batch "$full" --channel 'FL?R:XG' -j 2 >"$tmp/ch.csv" 2>/dev/null && pass || flunk "--channel glob: exit $?"
+sed 's/"[^"]*"/T/g' "$tmp/ch.csv" | tail -n +2 | cut -d, -f4 | tr '\n' ' ' | grep -qx '93 FLLR:XG 94 FLRR:XG 99 FLLR:XG 100 FLRR:XG ' \
+    && pass || flunk "rows per channel: $(cut -d, -f4 "$tmp/ch.csv")"
+[ "$(grep -c ',ok$' "$tmp/ch.csv")" -eq 4 ] && pass || flunk "four channel rows ok"
+$cs severity "$full" --channel 94 --json >"$tmp/s94.json"
+want=$(grep -o '"asi": [-0-9.e+]*' "$tmp/s94.json" | head -n 1 | sed 's/.*: //')
+got=$(grep ',94 FLRR:XG,' "$tmp/ch.csv" | sed 's/"[^"]*"/T/g' | cut -d, -f"$(col asi "$tmp/ch.csv")")
+[ "$got" = "$want" ] && pass || flunk "curve 94's ASI: batch $got, severity $want"
 
 # usage and output errors
 expect_status 2 $cs batch

@@ -32,6 +32,7 @@
 #include "diagnose/diagnose.h"
 #include "fit/fit.h"
 #include "io/out.h"
+#include "report/report.h"
 #include "standards/severity.h"
 
 #define BATCH_MAX_FILES 100000
@@ -377,10 +378,28 @@ static void write_summary(FILE *f, const list_t *l, const rows_t *rows)
     }
 }
 
+/* The series' report: the rows and their figures. */
+static int batch_report(const char *dir, const list_t *l, const rows_t *rows, char *err, size_t errlen)
+{
+    int n = 0, k = 0;
+    for (int i = 0; i < l->n; i++) n += rows[i].n;
+    rpt_row_t *rr = calloc((size_t)(n ? n : 1), sizeof *rr);
+    if (!rr) { snprintf(err, errlen, "%s: out of memory", dir); return -1; }
+    for (int i = 0; i < l->n; i++)
+        for (int q = 0; q < rows[i].n; q++, k++) {
+            const row_t *r = &rows[i].row[q];
+            rr[k] = (rpt_row_t){l->path[i], r->channel, r->status, r->f[F_V0], r->f[F_ASI], r->f[F_DV], r->f[F_CRUSH],
+                                r->f[F_OLC]};
+        }
+    int rc = report_batch(dir, rr, n, err, errlen);
+    free(rr);
+    return rc;
+}
+
 int cmd_batch(int argc, char **argv)
 {
     static const char *operand[BATCH_MAX_FILES];
-    const char *out = "-";
+    const char *out = "-", *report = NULL;
     int jobs = 1;
     batch_opts_t o = {0};
     const cli_opt_t opts[] = {
@@ -389,6 +408,7 @@ int cmd_batch(int argc, char **argv)
         CLI_FLAG("--fit", &o.fit, "fit pwlpm to each record (fit's defaults): the fit's RMSE in the row"),
         CLI_FLAG("--diagnose", &o.diagnose, "diagnose each record: the finding in the row"),
         CLI_PATH("--output", "-o", "OUT", &out, "-: standard output", "the summary (CSV, one row per record)"),
+        CLI_REPORT(&report),
         CLI_END};
     const cli_opt_t rec_opts[] = {CLI_RECORD_OPTS(&o.ro), CLI_END};   /* --channel SEL: a row per channel */
     const cli_cmd_t cmd = {"batch", "DIR|FILE... [options]",
@@ -403,7 +423,8 @@ int cmd_batch(int argc, char **argv)
     int rc = cli_parse(&cmd, argc, argv);
     if (rc != CLI_RUN) return rc;
     char err[1024];
-    if (out_path_ready(out, err, sizeof err)) return cli_fail("batch", CS_EXIT_OUTPUT, err);
+    if (out_path_ready(out, err, sizeof err) || (report && out_dir_ready(report, err, sizeof err)))
+        return cli_fail("batch", CS_EXIT_OUTPUT, err);
     list_t l = {0};
     for (int i = 0; i < BATCH_MAX_FILES && operand[i]; i++) {
         struct stat st;
@@ -425,7 +446,8 @@ int cmd_batch(int argc, char **argv)
         return cli_fail("batch", CS_EXIT_INPUT, rows ? err : "out of memory");
     }
     out_t f;
-    rc = out_open(&f, out, err, sizeof err);
+    rc = report ? batch_report(report, &l, rows, err, sizeof err) : 0;
+    if (rc == 0) rc = out_open(&f, out, err, sizeof err);
     if (rc == 0) {
         write_summary(f.f, &l, rows);
         rc = out_close(&f, err, sizeof err);

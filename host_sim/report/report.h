@@ -12,6 +12,8 @@
  *   simulate                   the model's curves, force against crush; the
  *                              parameters with their physical bounds
  *   predict                    crush, its time and ASI against impact speed
+ *   batch                      the series' table; ASI and delta-V per row, crush
+ *                              and OLC against impact speed
  *   diagnose                   the fits, the residual, velocity and crush;
  *                              identity, severity, the parameter tables, a
  *                              warning when the finding worsens the velocity
@@ -58,6 +60,13 @@ int report_simulate(const char *dir, const char *source, const model_t *m, const
 /* n runs of model m at speeds v0_kmh[k] with results r[k]. */
 int report_predict(const char *dir, const char *source, const model_t *m, int n, const double *v0_kmh,
                    const sim_result_t *const *r, char *err, size_t errlen);
+
+/* batch: one row per record and channel. */
+typedef struct {
+    const char *file, *channel, *status;   /* status "ok" or why not */
+    double v0_kmh, asi, delta_v_kmh, max_crush_m, olc_g;   /* NaN: unknown */
+} rpt_row_t;
+int report_batch(const char *dir, const rpt_row_t *rows, int n, char *err, size_t errlen);
 
 /* A validation channel: a measured curve beside the model's on the pulse's
  * time base (diagnose draws each as one more plot). */

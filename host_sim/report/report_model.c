@@ -175,3 +175,47 @@ int report_predict(const char *dir, const char *source, const model_t *m, int n,
     free(buf);
     return page_close(&pg, err, errlen);
 }
+
+int report_batch(const char *dir, const rpt_row_t *rows, int n, char *err, size_t errlen)
+{
+    double *buf = malloc(6 * (size_t)(n ? n : 1) * sizeof *buf);
+    if (!buf) { snprintf(err, errlen, "%s: out of memory", dir); return -1; }
+    double *k = buf, *q = buf + n, *dv = buf + 2 * n, *v = buf + 3 * n, *c = buf + 4 * n, *o = buf + 5 * n;
+    int failed = 0;
+    for (int i = 0; i < n; i++) {
+        k[i] = i + 1;
+        q[i] = rows[i].asi, dv[i] = rows[i].delta_v_kmh, v[i] = rows[i].v0_kmh;
+        c[i] = rows[i].max_crush_m, o[i] = rows[i].olc_g;
+        failed += strcmp(rows[i].status, "ok") != 0;
+    }
+    page_t pg;
+    if (page_open(&pg, dir, "batch", "a test series", err, errlen)) { free(buf); return -1; }
+    if (failed) page_warn(&pg, "%d of %d rows did not give their figures (their status says why).", failed, n);
+    page_h2(&pg, "The series");
+    page_table(&pg, "row|file|channel|v0|ASI|delta-V|max crush|OLC|status");
+    for (int i = 0; i < n; i++) {
+        char cell[5][32];
+        const double val[5] = {v[i], q[i], dv[i], c[i], o[i]};
+        for (int j = 0; j < 5; j++)
+            if (isfinite(val[j])) snprintf(cell[j], sizeof cell[j], "%.4g", val[j]); else snprintf(cell[j], sizeof cell[j], "-");
+        page_row(&pg, "%d|%s|%s|%s km/h|%s|%s km/h|%s m|%s g|%s", i + 1, rows[i].file, rows[i].channel, cell[0], cell[1],
+                 cell[2], cell[3], cell[4], rows[i].status);
+    }
+    page_table_end(&pg);
+    svg_series_t sq = {k, q, (size_t)n, 0, 0, "ASI", colors[0], 1};
+    svg_series_t sd = {k, dv, (size_t)n, 0, 0, "delta-V", colors[1], 1};
+    svg_series_t sc = {v, c, (size_t)n, 0, 0, "maximum crush", colors[2], 1};
+    svg_series_t so = {v, o, (size_t)n, 0, 0, "OLC", colors[3], 1};
+    svg_plot_t pq = {"ASI of each row", "row", "ASI", &sq, 1, NULL, 0, NULL, NULL, 0, "no row has an ASI"};
+    svg_plot_t pd = {"Velocity change of each row", "row", "km/h", &sd, 1, NULL, 0, NULL, NULL, 0, "no row has a delta-V"};
+    svg_plot_t pc = {"Maximum crush against impact speed", "impact speed (km/h)", "m", &sc, 1, NULL, 0, NULL, NULL, 0,
+                     "no row has an impact speed and a crush"};
+    svg_plot_t po = {"OLC against impact speed", "impact speed (km/h)", "g", &so, 1, NULL, 0, NULL, NULL, 0,
+                     "no row has an OLC"};
+    page_plot(&pg, &pq);
+    page_plot(&pg, &pd);
+    page_plot(&pg, &pc);
+    page_plot(&pg, &po);
+    free(buf);
+    return page_close(&pg, err, errlen);
+}

@@ -54,8 +54,14 @@ run fit 4 fit --model pwlpm $rec --t-end 0.12
 run simulate 4 simulate $model
 run predict 3 predict $model --v0 30,40,48,56,64,72
 run diagnose 4 diagnose $rec
+mkdir -p "$tmp/series/a" "$tmp/series/b"
+cp tests/data/nhtsa-10146/v10146.EV5 tests/data/nhtsa-10146/v10146.093 "$tmp/series/a/"
+cp tests/data/nhtsa-10146/v10146.EV5 tests/data/nhtsa-10146/v10146.093 "$tmp/series/b/"
+$cs filter --cfc 60 $rec --format mme -o "$tmp/series/c" 2>/dev/null
+run batch 4 batch "$tmp/series" -j 2
 
 # what the pages say
+[ "$(grep -c '<td style="[^"]*">ok</td>' "$tmp/batch/index.html")" -eq 3 ] && pass || flunk "batch page: three rows ok"
 grep -q "NCAP - 2018 TOYOTA CAMRY" "$tmp/severity/index.html" && grep -q ">asi_class<" "$tmp/severity/index.html" \
     && grep -q "57.09 km/h" "$tmp/severity/index.html" && pass || flunk "severity page: the test's identity and figures"
 grep -q "50 ms window of the maximum" "$tmp/severity/index.html" && pass || flunk "severity page: the ASI window marked"
@@ -90,7 +96,7 @@ rm -f "$shots/nodata.png" "$shots/bad.png"
 
 # --- a report directory that cannot be made: exit 3 before the work
 for args in "severity $rec" "replay $rec" "filter --cfc 60 $rec" "simulate $model" "predict $model --v0 50" \
-            "fit --model pwlpm $rec" "diagnose $rec"; do
+            "fit --model pwlpm $rec" "diagnose $rec" "batch $rec"; do
     # shellcheck disable=SC2086
     $cs $args --report "$tmp/missing/dir" >"$tmp/o" 2>"$tmp/e"; rc=$?
     [ $rc -eq 3 ] && [ ! -s "$tmp/o" ] && grep -q "missing/dir: cannot create" "$tmp/e" && pass \

@@ -202,10 +202,10 @@ int report_batch(const char *dir, const rpt_row_t *rows, int n, char *err, size_
                  cell[2], cell[3], cell[4], rows[i].status);
     }
     page_table_end(&pg);
-    svg_series_t sq = {k, q, (size_t)n, 0, 0, "ASI", colors[0], 1};
-    svg_series_t sd = {k, dv, (size_t)n, 0, 0, "delta-V", colors[1], 1};
-    svg_series_t sc = {v, c, (size_t)n, 0, 0, "maximum crush", colors[2], 1};
-    svg_series_t so = {v, o, (size_t)n, 0, 0, "OLC", colors[3], 1};
+    svg_series_t sq = {k, q, (size_t)n, 0, 0, "ASI", colors[0], 2};
+    svg_series_t sd = {k, dv, (size_t)n, 0, 0, "delta-V", colors[1], 2};
+    svg_series_t sc = {v, c, (size_t)n, 0, 0, "maximum crush", colors[2], 2};
+    svg_series_t so = {v, o, (size_t)n, 0, 0, "OLC", colors[3], 2};
     svg_plot_t pq = {"ASI of each row", "row", "ASI", &sq, 1, NULL, 0, NULL, NULL, 0, "no row has an ASI"};
     svg_plot_t pd = {"Velocity change of each row", "row", "km/h", &sd, 1, NULL, 0, NULL, NULL, 0, "no row has a delta-V"};
     svg_plot_t pc = {"Maximum crush against impact speed", "impact speed (km/h)", "m", &sc, 1, NULL, 0, NULL, NULL, 0,

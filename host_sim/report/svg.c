@@ -75,7 +75,7 @@ static double legend_entry(FILE *f, double x, const char *label, const char *col
 /* The series as one path; a non-finite point breaks it. More points than
  * pixels: each pixel column keeps its first, lowest, highest and last point,
  * so a one-sample peak still shows. */
-static void series_path(FILE *f, const frame_t *g, const svg_series_t *s)
+static void series_line(FILE *f, const frame_t *g, const svg_series_t *s)
 {
     fprintf(f, "<path fill=\"none\" stroke=\"%s\" stroke-width=\"1.2\" d=\"", s->color);
     int pen = 0;
@@ -103,6 +103,13 @@ static void series_path(FILE *f, const frame_t *g, const svg_series_t *s)
         last = i;
     }
     fprintf(f, "\"/>\n");
+}
+
+/* The series as a line (dots 0), a line with a dot at each point (1) or the
+ * dots alone (2). */
+static void series_path(FILE *f, const frame_t *g, const svg_series_t *s)
+{
+    if (s->dots != 2) series_line(f, g, s);
     if (s->dots)
         for (size_t i = 0; i < s->n; i++)
             if (isfinite(s->y[i]) && isfinite(sx(s, i)))

@@ -25,7 +25,7 @@ typedef struct {
     size_t n;
     double x0, dx;
     const char *label, *color;
-    int dots;              /* 1: a dot at every point (few points: predict) */
+    int dots;              /* 1: a dot at every point, joined (predict); 2: dots alone (a scatter) */
 } svg_series_t;
 
 typedef struct {

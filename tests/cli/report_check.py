@@ -50,7 +50,8 @@ def main():
     for pid, left, top, bw, bh, svg in boxes:
         left, top, bw, bh = int(left), int(top), int(bw), int(bh)
         frame = re.search(r'<rect x="(\d+)" y="(\d+)" width="(\d+)" height="(\d+)" fill="none" stroke="#444"/>', svg)
-        colors = sorted(set(re.findall(r'<path fill="none" stroke="(#[0-9a-fA-F]{6})"', svg)))
+        colors = sorted(set(re.findall(r'<path fill="none" stroke="(#[0-9a-fA-F]{6})"', svg)) |
+                        set(re.findall(r'<circle cx="[^"]*" cy="[^"]*" r="3" fill="(#[0-9a-fA-F]{6})"', svg)))
         if not frame or not colors:
             fails.append("%s: no frame or no data series in its SVG" % pid)
             continue
@@ -60,9 +61,10 @@ def main():
         if left + bw > w or top + bh > h:
             fails.append("%s: box %dx%d+%d+%d outside the %dx%d screenshot" % (pid, bw, bh, left, top, w, h))
             continue
-        if inked < 200:
+        dots = len(re.findall(r'<circle ', svg))
+        if inked < (200 if "<path" in svg else 15 * dots):   # a disc of 3 px radius inks about 28 pixels
             fails.append("%s: blank (%d inked pixels inside its frame)" % (pid, inked))
-        if max(hits.values()) < 50:
+        if max(hits.values()) < (50 if "<path" in svg else 20):   # a scatter: dots of 3 px radius
             fails.append("%s: no series drawn inside its frame (%s)" % (pid, hits))
     log = open(log_path, encoding="utf-8", errors="replace").read()
     for line in log.splitlines():

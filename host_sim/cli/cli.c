@@ -43,33 +43,26 @@ static int word(const char *cmd, const char *opt, const char *s, const char *con
     return -1;
 }
 
-int cli_record_opt(const char *cmd, int argc, char **argv, int *i, rec_opts_t *o)
+int cli_parse_mass(const char *cmd, const char *opt, const char *val, void *dst)
+{
+    return cli_limit(cmd, opt, val, LIM_MASS, dst);
+}
+
+int cli_parse_speed(const char *cmd, const char *opt, const char *val, void *dst)
+{
+    return cli_limit(cmd, opt, val, LIM_SPEED, dst);
+}
+
+int cli_parse_test(const char *cmd, const char *opt, const char *val, void *dst)
 {
     static const char *const tests[] = {"unknown", "barrier", "vehicle", "other"};
+    return word(cmd, opt, val, tests, 4, dst);
+}
+
+int cli_parse_barrier(const char *cmd, const char *opt, const char *val, void *dst)
+{
     static const char *const barriers[] = {"unknown", "rigid", "loadcell", "deformable"};
-    const char *a = argv[*i];
-    if (!strcmp(a, "--force-channel")) { o->force = 1; return 1; }
-    static const char *const takes[] = {"--channel", "--mass", "--v0", "--other-mass", "--test", "--barrier",
-                                        "--time-col", "--accel-col", "--time-unit", "--accel-unit"};
-    int k = -1;
-    for (int j = 0; j < (int)(sizeof takes / sizeof *takes); j++)
-        if (!strcmp(a, takes[j])) k = j;
-    if (k < 0) return 0;
-    const char *v = *i + 1 < argc ? argv[++*i] : NULL;
-    if (!v) { fprintf(stderr, "crashsim %s: %s needs a value\n", cmd, a); return -1; }
-    switch (k) {
-    case 0: o->channel = v; break;
-    case 1: return cli_limit(cmd, a, v, LIM_MASS, &o->mass_kg) ? -1 : 1;
-    case 2: return cli_limit(cmd, a, v, LIM_SPEED, &o->v0_kmh) ? -1 : 1;
-    case 3: return cli_limit(cmd, a, v, LIM_MASS, &o->other_kg) ? -1 : 1;
-    case 4: return word(cmd, a, v, tests, 4, &o->test) ? -1 : 1;
-    case 5: return word(cmd, a, v, barriers, 4, &o->barrier) ? -1 : 1;
-    case 6: o->time_col = v; break;
-    case 7: o->accel_col = v; break;
-    case 8: o->time_unit = v; break;
-    default: o->accel_unit = v; break;
-    }
-    return 1;
+    return word(cmd, opt, val, barriers, 4, dst);
 }
 
 int cli_read(const char *cmd, record_t *r, const char *path, const rec_opts_t *o)

@@ -1,5 +1,6 @@
-/* cmd_diagnose.c - `crashsim diagnose FILE [--json] [--report DIR] [--out DIR]
- * [--occupant FILE [--occupant-kg KG]] [--start MODEL] [record options]`: fit the
+/* cmd_diagnose.c - `crashsim diagnose FILE [--mass KG] [--v0 KMH] [--json]
+ * [--report DIR] [--out DIR] [--occupant FILE [--occupant-kg KG]]
+ * [--start MODEL]`: fit the
  * base model, locate the mismatch, test the catalogue, say what physics is
  * missing (diagnose.h). With an occupant channel (same rate and time base),
  * restraint_slack is tested too (ext_restraint_slack.h); without one it is
@@ -15,18 +16,14 @@
 #include "cli/channels.h"
 #include "cli/cli.h"
 #include "cli/cmd.h"
+#include "cli/run.h"
+#include "io/out.h"
 #include "diagnose/diagnose.h"
 #include "diagnose/ext/ext_restraint_slack.h"
 #include "fit/world.h"
 #include "models/model_file.h"
-#include "report/svg.h"
-
-static int usage(void)
-{
-    fprintf(stderr, "usage: crashsim diagnose FILE [--json] [--report DIR] [--out DIR] "
-                    "[--occupant FILE [--occupant-kg KG]] [--start MODEL] [--validate SEL,...]\n" CLI_RECORD_USAGE);
-    return 2;
-}
+#include "report/report.h"
+#include "standards/severity.h"
 
 static void json_str(const char *s)
 {
@@ -166,15 +163,10 @@ static void print_text(const diag_result_t *r)
                m[i]->rmse_vel_kmh, m[i]->rmse_disp_cm, m[i]->sg_m, m[i]->sg_p, m[i]->sg_c);
 }
 
-static int make_dir(const char *d)
-{
-    return mkdir(d, 0777) == 0 || errno == EEXIST ? 0 : -1;
-}
-
 static int write_models(const char *dir, const diag_result_t *r, char *err, size_t errlen)
 {
     char path[1024], note[1200];
-    if (make_dir(dir)) { snprintf(err, errlen, "%s: cannot create directory", dir); return -1; }
+    if (out_dir_make(dir, err, errlen)) return -1;
     snprintf(path, sizeof path, "%s/base.model", dir);
     /* the restraint_slack model holds the occupant itself; every other one
      * was fitted with its load, which a model file does not carry */
@@ -194,59 +186,78 @@ int cmd_diagnose(int argc, char **argv)
     int json = 0;
     rec_opts_t ro = {0};
     static const rec_opts_t occupant_channel = {.force = 1};   /* an occupant's channel is not the vehicle's */
-    for (int i = 0; i < argc; i++) {
-        const char *a = argv[i];
-        int took = cli_record_opt("diagnose", argc, argv, &i, &ro);
-        if (took < 0) return 2;
-        if (took) continue;
-        if (!strcmp(a, "--json")) json = 1;
-        else if (!strcmp(a, "--occupant-kg")) {
-            if (cli_limit("diagnose", a, i + 1 < argc ? argv[++i] : NULL, LIM_MASS, &occ_kg)) return 2;
-        } else if (!strcmp(a, "--report") && i + 1 < argc) report = argv[++i];
-        else if (!strcmp(a, "--out") && i + 1 < argc) out = argv[++i];
-        else if (!strcmp(a, "--occupant") && i + 1 < argc) occupant = argv[++i];
-        else if (!strcmp(a, "--start") && i + 1 < argc) start = argv[++i];
-        else if (!strcmp(a, "--validate") && i + 1 < argc) validate = argv[++i];
-        else if (a[0] == '-' && a[1]) return usage();
-        else if (!file) file = a;
-        else return usage();
-    }
-    if (!file) return usage();
+    const cli_opt_t opts[] = {
+        CLI_FLAG("--json", &json, "the diagnosis as one JSON object instead of text"),
+        CLI_REPORT(&report),
+        CLI_PATH("--out", NULL, "DIR", &out, "none", "write base.model and augmented.model into DIR"),
+        CLI_PATH("--occupant", NULL, "FILE", &occupant, "none",
+                 "the occupant's channel (same rate and time base): restraint_slack is tested too"),
+        CLI_CALL("--occupant-kg", "KG", &occ_kg, cli_parse_mass, "kg", CLI_STRINGIFY(OCC_DEFAULT_KG),
+                 "the occupant's mass"),
+        CLI_PATH("--start", NULL, "MODEL", &start, "none", "one more start for its kind's fit (a model file)"),
+        CLI_STR("--validate", NULL, "SEL,...", &validate, "none",
+                "channels of the same record the fit does not see, predicted by the augmented model and the base"),
+        CLI_END};
+    const cli_opt_t rec_opts[] = {CLI_RECORD_OPTS(&ro), CLI_END};
+    const cli_cmd_t cmd = {"diagnose", "FILE [options]",
+                           "Fit the base model, locate the mismatch, test the catalogue, name the physics missing.",
+                           opts, 1, 1, &file, "Exit 0 whether or not something is found. " CLI_RECORD_MORE, rec_opts};
+    int rc = cli_parse(&cmd, argc, argv);
+    if (rc != CLI_RUN) return rc;
 
-    char err[512];
+    char err[1024];
+    if ((out && out_dir_ready(out, err, sizeof err)) || (report && out_dir_ready(report, err, sizeof err)))
+        return cli_fail("diagnose", CS_EXIT_OUTPUT, err);
     model_t sm;
     if (start && (model_file_read(&sm, start, err, sizeof err) || diag_start_check(&sm, err, sizeof err))) {
         fprintf(stderr, "crashsim diagnose: %s\n", err);
-        return 1;
+        return CS_EXIT_INPUT;
     }
     record_t rec;
-    if (cli_read_vehicle("diagnose", &rec, file, &ro)) return 1;
+    if (cli_read_vehicle("diagnose", &rec, file, &ro)) return CS_EXIT_INPUT;
     double mass = rec.mass_kg, v0 = rec.v0_kmh;
     char vtv[320], outside[320] = "";
     int is_vtv = diag_vtv_record(&rec, &mass, &v0, vtv, sizeof vtv);
     if (is_vtv && validate) {
-        fprintf(stderr, "crashsim diagnose: --validate: a vehicle-to-vehicle record is diagnosed on the approach of "
-                        "the two, not a channel of either\n");
         record_free(&rec);
-        return 2;
+        return cli_fail("diagnose", CS_EXIT_USAGE, "--validate: a vehicle-to-vehicle record is diagnosed on the "
+                                                   "approach of the two, not a channel of either");
     }
-    rec_setup_t setup = rec.setup;
     diag_pulse_t p;
-    int rc = diag_pulse_make(&p, &rec, mass, v0, err, sizeof err);
-    record_free(&rec);
-    if (rc) { fprintf(stderr, "crashsim diagnose: %s\n", err); return 1; }
+    rc = diag_pulse_make(&p, &rec, mass, v0, err, sizeof err);
+    sev_result_t sev;    /* the report reads the figures beside the diagnosis */
+    sev_opts_t so;
+    sev_opts_default(&so);
+    int have_sev = report && !rc && sev_compute(&sev, &rec, &so, err, sizeof err) == 0;
+    if (!report) record_free(&rec);
+    if (rc) { record_free(&rec); fprintf(stderr, "crashsim diagnose: %s\n", err); return CS_EXIT_INPUT; }
     pulse_t win = {.n = p.n, .dt_s = p.dt_s, .a_g = p.a_g, .v_ms = p.v_ms, .x_m = p.x_m, .v0_ms = p.v0_ms,
                    .t_end_s = (double)(p.n - 1) * p.dt_s};
-    fit_world(&win, &setup, outside, sizeof outside);
+    fit_world(&win, &rec.setup, outside, sizeof outside);
     cli_val_t val = {0};
     val_fig_t vf[CLI_MAX_VALIDATE], vb[CLI_MAX_VALIDATE];
-    if (cli_val_read("diagnose", &val, file, validate, &win)) { diag_pulse_free(&p); return 1; }
+    double *pred[CLI_MAX_VALIDATE] = {0}, *meas[CLI_MAX_VALIDATE] = {0}, *model[CLI_MAX_VALIDATE] = {0};
+    rpt_channel_t rch[CLI_MAX_VALIDATE];
+    if (cli_val_read("diagnose", &val, file, validate, &win)) {
+        diag_pulse_free(&p);
+        record_free(&rec);
+        return CS_EXIT_INPUT;
+    }
     if (occupant) {
         record_t occ;
-        if (cli_read("diagnose", &occ, occupant, &occupant_channel)) { diag_pulse_free(&p); return 1; }
+        if (cli_read("diagnose", &occ, occupant, &occupant_channel)) {
+            diag_pulse_free(&p);
+            record_free(&rec);
+            return CS_EXIT_INPUT;
+        }
         rc = diag_occ_add(&p, &occ, occ_kg, err, sizeof err);
         record_free(&occ);
-        if (rc) { fprintf(stderr, "crashsim diagnose: %s\n", err); diag_pulse_free(&p); return 1; }
+        if (rc) {
+            fprintf(stderr, "crashsim diagnose: %s\n", err);
+            diag_pulse_free(&p);
+            record_free(&rec);
+            return CS_EXIT_INPUT;
+        }
     }
     if (start) {
         sm.p[0] = p.mass_kg; /* the record's mass and speed */
@@ -257,27 +268,43 @@ int cmd_diagnose(int argc, char **argv)
     if (diagnose(&p, &r)) {
         fprintf(stderr, "crashsim diagnose: %s: the base model could not be fitted\n", file);
         diag_pulse_free(&p);
+        record_free(&rec);
         cli_val_free(&val);
-        return 1;
+        return CS_EXIT_INPUT;
     }
-    rc = 0;
+    rc = CS_EXIT_OK;
     if (*outside) diag_world(&r, &p, outside);
     if (is_vtv) diag_explain_first(&r, vtv);
-    if (cli_val_run(&val, &r.augmented, &r.base, 1, vf, vb, NULL)) {
+    if (cli_val_run(&val, &r.augmented, &r.base, 1, vf, vb, pred)) {
         snprintf(err, sizeof err, "the validation's prediction failed");
-        rc = 1;
+        rc = CS_EXIT_INPUT;
     }
     for (int k = 0; !rc && k < val.n; k++) diag_note_validation(&r, val.ch[k].name, vf[k].sg_c, vb[k].sg_c);
-    if (out && write_models(out, &r, err, sizeof err)) rc = 1;
-    if (!rc && report && svg_report(report, file, &p, &r, err, sizeof err)) rc = 1;
+    /* the report draws each validation channel in its reported unit */
+    for (int k = 0; !rc && k < val.n; k++) {
+        meas[k] = malloc(sizeof(double) * p.n), model[k] = malloc(sizeof(double) * p.n);
+        if (!meas[k] || !model[k]) { snprintf(err, sizeof err, "out of memory"); rc = CS_EXIT_INPUT; break; }
+        const val_chan_t *c = &val.ch[k];
+        for (size_t i = 0; i < p.n; i++) {
+            meas[k][i] = i < c->n ? c->scale * c->meas[i] : NAN;
+            model[k][i] = i < c->n ? c->scale * pred[k][i] : NAN;
+        }
+        rch[k] = (rpt_channel_t){c->name, c->unit, meas[k], model[k]};
+    }
+    if (!rc && out && write_models(out, &r, err, sizeof err)) rc = CS_EXIT_OUTPUT;
+    rpt_id_t id = {file, &rec};
+    if (!rc && report && report_diagnose(report, &id, have_sev ? &sev : NULL, &p, &r, rch, val.n, err, sizeof err))
+        rc = CS_EXIT_OUTPUT;
     if (rc) fprintf(stderr, "crashsim diagnose: %s\n", err);
     else if (json) print_json(&r, &val, vf, vb, outside);
     else {
         print_text(&r);
         cli_val_print_text(&val, vf, vb, "augmented");
     }
+    for (int k = 0; k < CLI_MAX_VALIDATE; k++) free(pred[k]), free(meas[k]), free(model[k]);
     diag_result_free(&r);
     diag_pulse_free(&p);
+    record_free(&rec);
     cli_val_free(&val);
     return rc;
 }

@@ -76,12 +76,24 @@ typedef struct {
     long evals;               /* model integrations */
     double seconds;           /* CPU time */
     int n_free;
+    double lo[MODEL_MAX_PARAMS], hi[MODEL_MAX_PARAMS];   /* the search's bounds of each free
+                                                              parameter; NaN for a fixed one */
 } fit_result_t;
 
 /* Set the inputs a single-channel fit takes from the pulse, where the kind
  * has them: mass_kg (when the pulse knows it), v0_kmh, vcal_kmh (= v0), and
  * cm_m (the pulse's maximum crush, the upper knot of F.5). */
 void fit_inputs_from_pulse(model_t *m, const pulse_t *p);
+
+/* The start of a fit of `kind` to pulse p: every parameter NaN (unknown;
+ * an optional one at its lower bound), then the inputs p gives. */
+void fit_model_start(model_t *m, const model_kind_t *kind, const pulse_t *p);
+
+/* The parameters to fit: all but the inputs and those in `fixed` (bit i).
+ * A free one still NaN starts at its lower bound. Returns the mask, or 0
+ * with err ("input K unknown (give --set K=VALUE)", "every parameter of K
+ * is fixed"). */
+uint64_t fit_free_mask(model_t *m, uint64_t fixed, char *err, size_t errlen);
 
 /* Fit. Returns 0, or -1 with a message (no free parameter, the start model
  * does not build, a channel missing or of another length). */

@@ -12,6 +12,9 @@
  *   delta-V,     CFC 180 ax (J211-1: CFC 180 for integration), trapezoid
  *   crush, rebound  integrals from t = 0
  *   peak, separation  CFC 60 ax (J211-1: CFC 60 for structural acceleration)
+ *   OLC          the vehicle's speed from CFC 180 ax (Euro NCAP MPDB; criteria.h)
+ *   HIC15, HIC36 the resultant of the record's axes at CFC 1000 (a head channel)
+ *   3 ms clip    the resultant at CFC 180 (a chest channel), cumulative and continuous
  *
  * Every figure is a sev_fig_t: a value, or NaN with the reason it is not
  * known (no impact speed, head never reached the surface, record too short).
@@ -42,6 +45,7 @@ typedef struct {
     sev_fig_t asi, asi_time_s;      /* ASI and its time: 1998 the window's start (EN 1317 names
                                      * ASI(t) by it), 2010 the sample of the maximum */
     sev_fig_t asi_end_s;            /* 1998: the end of that window */
+    unsigned asi_clamped;           /* 1998: samples the 50 ms window saturated (firmware/asi.h) */
     const char *asi_class;          /* "A", "B", "C", "above C"; NULL when ASI unknown */
     sev_fig_t thiv_kmh, thiv_time_s, phd_g;
     sev_fig_t oiv_ms, oiv_x_ms, oiv_y_ms, oiv_time_s, ora_g, ora_x_g, ora_y_g;
@@ -51,13 +55,43 @@ typedef struct {
     sev_fig_t t_sep_s, residual_crush_m;
     sev_fig_t peak_g, t_peak_s;     /* largest |ax| after t = 0, J211 sign (CFC 60) */
     sev_fig_t peak180_g, t_peak180_s; /* the same at CFC 180 (the logger's class) */
+    sev_fig_t olc_g, olc_t1_s, olc_t2_s;  /* Occupant Load Criterion and its phases (criteria.h, CFC 180) */
+    sev_fig_t hic15, hic15_t1_s, hic15_t2_s, hic36, hic36_t1_s, hic36_t2_s;   /* of the axes' resultant, CFC 1000 */
+    sev_fig_t clip3ms_g, clip3ms_cont_g;  /* 3 ms clip of the resultant, CFC 180: cumulative, continuous */
     double v0_kmh;                  /* impact speed used (0: unknown) */
     double offset[REC_CHANNELS];    /* zero level taken off (g, deg/s) */
     int pol;                        /* pulse direction along x: -1 (frontal) or +1 */
-    int cfc_asi, cfc_flail, cfc_kin, cfc_peak;   /* filter classes used */
+    int cfc_asi, cfc_flail, cfc_kin, cfc_peak, cfc_hic;   /* filter classes used */
     double asi_filter_hz;           /* 2010: the Butterworth frequency; 0 for 1998 */
     char note[3][160];              /* room for composed reasons */
 } sev_result_t;
+
+/* The curves behind the figures, per sample of the record (for plots). */
+typedef struct {
+    size_t n;
+    double *block;
+    double *raw_g;       /* x as recorded, zero level removed */
+    double *a180_g;      /* x at CFC 180 */
+    double *a60_g;       /* x at CFC 60 */
+    double *v_kmh;       /* closing speed v0 - |dv| (v0 unknown: the velocity change dv) */
+    double *crush_m;     /* crush from t = 0 (NaN before it, or when v0 is unknown) */
+    double *asi;         /* ASI(t): 1998 the window ending at the sample, 2010 the sample's */
+    int v_known;         /* v_kmh is the closing speed */
+} sev_curves_t;
+
+/* One figure as the outputs list it: JSON key (with its unit), the figure,
+ * the unit, the filter class it was computed at. */
+typedef struct {
+    const char *key;
+    const sev_fig_t *fig;
+    const char *unit;
+    int cfc;
+} sev_row_t;
+#define SEV_MAX_ROWS 40
+
+/* The figures of s in their order of report into out[SEV_MAX_ROWS]; returns
+ * their number. */
+int sev_rows(const sev_result_t *s, sev_row_t *out);
 
 void sev_opts_default(sev_opts_t *o);
 
@@ -65,5 +99,10 @@ void sev_opts_default(sev_opts_t *o);
  * name from r->name) when the record cannot give any (sampling rate below
  * 10 x CFC 180, no sample at t >= 0, out of memory). */
 int sev_compute(sev_result_t *s, const record_t *r, const sev_opts_t *o, char *err, size_t errlen);
+
+/* The same, and the curves into cv (sev_curves_free releases them). */
+int sev_compute_curves(sev_result_t *s, sev_curves_t *cv, const record_t *r, const sev_opts_t *o, char *err,
+                       size_t errlen);
+void sev_curves_free(sev_curves_t *cv);
 
 #endif

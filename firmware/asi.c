@@ -31,12 +31,18 @@ int asi_init(asi_t *w, double fs_hz)
         w->den[i] = (cs_real)((double)w->n * limit[i] * (double)(1L << ASI_Q_BITS));
         w->inv[i] = (cs_real)(1.0 / ((double)w->n * limit[i] * (double)(1L << ASI_Q_BITS)));
     }
+    w->bounded = 0;
     w->pos = 0;
     w->lap = 0;
     w->clamped = w->faults = 0;
     w->fs_hz = fs_hz;
     asi_reset_max(w);
     return 0;
+}
+
+void asi_bound(asi_t *w, double max_g)
+{
+    w->bounded = max_g * (double)ASI_Q_ONE <= (double)w->qmax;
 }
 
 /* A sample beyond qmax saturates; a non-finite one repeats the previous

@@ -58,6 +58,7 @@ typedef struct {
     int32_t sum[CS_AXES];         /* exact sum of the window's counts */
     cs_real inv[CS_AXES];         /* 1 / den, for the per-sample comparison */
     cs_real qmax;                 /* saturation, counts (an integer, exact) */
+    int bounded;                  /* no sample can reach qmax (asi_bound): no test per sample */
     uint32_t n;                   /* window length, samples */
     uint32_t pos;                 /* slot of the oldest sample (next to go) */
     cs_real max2;                 /* largest ASI^2 since init / asi_reset_max */
@@ -80,6 +81,16 @@ static inline void asi_step(asi_t *w, const cs_real a_g[CS_AXES]);
 /* The same without the running maximum (see above). */
 static inline void asi_push(asi_t *w, const cs_real a_g[CS_AXES]);
 
+/* The same for a one-axis source: x only (y and z stay 0), the same
+ * results as asi_step / asi_push with y = z = 0. */
+static inline void asi_step1(asi_t *w, cs_real ax_g);
+static inline void asi_push1(asi_t *w, cs_real ax_g);
+
+/* The caller vouches that no axis will exceed max_g (its samples are
+ * filtered from a bounded input): when that is within qmax the per-sample
+ * range test goes (the results are the same: no sample saturates). */
+void asi_bound(asi_t *w, double max_g);
+
 /* Samples pushed since asi_init. */
 static inline uint64_t asi_count(const asi_t *w) { return w->lap + w->pos; }
 
@@ -96,6 +107,15 @@ cs_real asi_mean_g(const asi_t *w, int axis);
 cs_real asi_max(const asi_t *w);
 double asi_max_end_s(const asi_t *w);
 double asi_max_start_s(const asi_t *w);
+
+/* Take q counts off every sample of the window on one axis, from now on
+ * (a zero level removed: the sum drops by n q at once, and every sample
+ * that enters or leaves carries it). |q| <= 2^31 / (4 n). */
+static inline void asi_shift(asi_t *w, int axis, int32_t q) { w->sum[axis] -= (int32_t)w->n * q; }
+
+/* m samples that will never come (a gap the logger could not fill): the
+ * sample count and the window's indices move on, its contents stay. */
+static inline void asi_skip(asi_t *w, uint32_t m) { w->lap += m; }
 
 /* Forget the maximum (the window keeps its samples), e.g. at a new event. */
 void asi_reset_max(asi_t *w);
@@ -190,7 +210,7 @@ static inline void asi_put_scaled(asi_t *w, uint32_t p, cs_real vx, cs_real vy, 
 static inline void asi_window(asi_t *w, uint32_t p, const cs_real a_g[CS_AXES], int32_t sum[CS_AXES])
 {
     cs_real vx = a_g[0] * ASI_Q_ONE, vy = a_g[1] * ASI_Q_ONE, vz = a_g[2] * ASI_Q_ONE;   /* exact */
-    if (cs_fabs(vx) + cs_fabs(vy) + cs_fabs(vz) <= w->qmax) {
+    if (w->bounded || cs_fabs(vx) + cs_fabs(vy) + cs_fabs(vz) <= w->qmax) {
         asi_put_scaled(w, p, vx, vy, vz, sum);
     } else {
         asi_push_odd(w, p, vx, vy, vz);
@@ -213,6 +233,41 @@ static inline void asi_push(asi_t *w, const cs_real a_g[CS_AXES])
     uint32_t p = w->pos;
     int32_t sum[CS_AXES];
     asi_window(w, p, a_g, sum);
+    asi_advance(w, p);
+}
+
+/* x alone into slot p (y and z stay 0); the new sum of x. */
+static inline int32_t asi_window1(asi_t *w, uint32_t p, cs_real ax_g)
+{
+    cs_real vx = ax_g * ASI_Q_ONE;
+    if (w->bounded || cs_fabs(vx) <= w->qmax) {
+        int32_t q = asi_round(vx), *slot = w->q[p];
+        int32_t s = w->sum[0] + (q - slot[0]);
+        slot[0] = q;
+        w->sum[0] = s;
+        return s;
+    }
+    asi_push_odd(w, p, vx, 0, 0);
+    return w->sum[0];
+}
+
+static inline void asi_push1(asi_t *w, cs_real ax_g)
+{
+    uint32_t p = w->pos;
+    asi_window1(w, p, ax_g);
+    asi_advance(w, p);
+}
+
+static inline void asi_step1(asi_t *w, cs_real ax_g)
+{
+    uint32_t p = w->pos;
+    int32_t sx = asi_window1(w, p, ax_g);
+    cs_real rx = (cs_real)sx * w->inv[0], r2 = rx * rx;
+    if (r2 > w->max2) {
+        w->max2 = r2;
+        w->max_index = w->lap + p;
+        w->max_sum[0] = sx;
+    }
     asi_advance(w, p);
 }
 

@@ -65,6 +65,26 @@ void cfc_bank_init(cfc_bank_t *b, const cfc_coef_t *c, cs_real x0)
             b->z[i][j] = f.z[j];
 }
 
+void cfc_bank_start(cfc_bank_t *b, int ch, cs_real x0)
+{
+    cfc_t f;
+    cfc_init(&f, &b->c, x0);
+    for (int j = 0; j < 4; j++)
+        b->z[ch][j] = f.z[j];
+}
+
+double cfc_l1_gain(const cfc_coef_t *c)
+{
+    /* the impulse response through cfc_cascade, until what is left in the
+     * states is below 1e-6 of the sum (a few hundred samples at 10 kHz) */
+    cs_real z[4] = {0, 0, 0, 0}, sum = 0, x = 1;
+    for (int k = 0; k < 65536; k++, x = 0) {
+        if (k > 8 && cs_fabs(z[0]) + cs_fabs(z[2]) < (cs_real)1e-6 * sum) break;
+        sum += cs_fabs(cfc_cascade(c->a0, c->b1, c->b2, x, z));
+    }
+    return (double)sum;
+}
+
 double cfc_delay_s(const cfc_coef_t *c, double fs_hz)
 {
     /* Group delay at w = 0 of N(z)/D(z): sum(k n_k)/sum(n_k) - sum(k d_k)/sum(d_k),

@@ -74,6 +74,9 @@ static inline cs_real cfc_step(cfc_t *f, cs_real x)
 /* Start a bank at rest on level x0, every channel (as cfc_init). */
 void cfc_bank_init(cfc_bank_t *b, const cfc_coef_t *c, cs_real x0);
 
+/* Channel ch of a bank at rest on level x0 (the others unchanged). */
+void cfc_bank_start(cfc_bank_t *b, int ch, cs_real x0);
+
 /* Filter one sample of channels 0 .. n-1 (n = 1 or CS_AXES): x in, y out.
  * The same arithmetic as cfc_step, channel by channel. */
 static inline void cfc_bank_step(cfc_bank_t *b, int n, const cs_real *x, cs_real *y);
@@ -96,18 +99,23 @@ static inline cs_real cfc_cascade(cs_real a0, cs_real b1, cs_real b2, cs_real x,
 
 static inline void cfc_bank_step(cfc_bank_t *b, int n, const cs_real *x, cs_real *y)
 {
-    const cs_real a0 = b->c.a0, b1 = b->c.b1, b2 = b->c.b2;
 #if defined(__ARM_FP) && !defined(CS_REAL_DOUBLE) && CS_AXES == 3
+    _Static_assert(sizeof(cfc_coef_t) == 5 * sizeof(float) && __builtin_offsetof(cfc_bank_t, z) == sizeof(cfc_coef_t),
+                   "the coefficients sit just before the states: one VLDM takes both");
+    /* The coefficients (a0 a1 a2 b1 b2 in s11-s15) and the states (s16 on)
+     * by one VLDM, the states back by one VSTM (the compiler would load and
+     * store them one by one). */
+    register float c0 __asm__("s11"), c3 __asm__("s14"), c4 __asm__("s15");
     if (n == 3) {
-        /* The twelve states in s16-s27 by one VLDM, back by one VSTM (the
-         * compiler would load and store them one by one). */
         register float r0 __asm__("s16"), r1 __asm__("s17"), r2 __asm__("s18"), r3 __asm__("s19"),
             r4 __asm__("s20"), r5 __asm__("s21"), r6 __asm__("s22"), r7 __asm__("s23"),
             r8 __asm__("s24"), r9 __asm__("s25"), r10 __asm__("s26"), r11 __asm__("s27");
-        __asm__("vldmia %12, {s16-s27}"
-                : "=t"(r0), "=t"(r1), "=t"(r2), "=t"(r3), "=t"(r4), "=t"(r5),
+        __asm__("vldmia %15, {s11-s27}"
+                : "=t"(c0), "=t"(c3), "=t"(c4), "=t"(r0), "=t"(r1), "=t"(r2), "=t"(r3), "=t"(r4), "=t"(r5),
                   "=t"(r6), "=t"(r7), "=t"(r8), "=t"(r9), "=t"(r10), "=t"(r11)
-                : "r"(&b->z[0][0]), "m"(b->z));
+                : "r"(&b->c), "m"(*b)
+                : "s12", "s13");
+        const cs_real a0 = c0, b1 = c3, b2 = c4;
         float z[12] = {r0, r1, r2, r3, r4, r5, r6, r7, r8, r9, r10, r11};
         y[0] = cfc_cascade(a0, b1, b2, x[0], z);
         y[1] = cfc_cascade(a0, b1, b2, x[1], z + 4);
@@ -122,10 +130,29 @@ static inline void cfc_bank_step(cfc_bank_t *b, int n, const cs_real *x, cs_real
                   "t"(o6), "t"(o7), "t"(o8), "t"(o9), "t"(o10), "t"(o11), "r"(&b->z[0][0]));
         return;
     }
+    if (n == 1) {
+        register float r0 __asm__("s16"), r1 __asm__("s17"), r2 __asm__("s18"), r3 __asm__("s19");
+        __asm__("vldmia %7, {s11-s19}"
+                : "=t"(c0), "=t"(c3), "=t"(c4), "=t"(r0), "=t"(r1), "=t"(r2), "=t"(r3)
+                : "r"(&b->c), "m"(*b)
+                : "s12", "s13");
+        float z[4] = {r0, r1, r2, r3};
+        y[0] = cfc_cascade(c0, c3, c4, x[0], z);
+        register float o0 __asm__("s16") = z[0], o1 __asm__("s17") = z[1], o2 __asm__("s18") = z[2],
+            o3 __asm__("s19") = z[3];
+        __asm__("vstmia %5, {s16-s19}" : "=m"(b->z[0]) : "t"(o0), "t"(o1), "t"(o2), "t"(o3), "r"(&b->z[0][0]));
+        return;
+    }
 #endif
+    const cs_real a0 = b->c.a0, b1 = b->c.b1, b2 = b->c.b2;
     for (int i = 0; i < n; i++)
         y[i] = cfc_cascade(a0, b1, b2, x[i], b->z[i]);
 }
+
+/* The causal cascade's l1 gain, sum |h[k]| of its impulse response: no
+ * output exceeds it times the largest input (to 1e-6 and the rounding of
+ * cs_real: callers add a margin). */
+double cfc_l1_gain(const cfc_coef_t *c);
 
 /* Low-frequency group delay of the causal cascade, in seconds. */
 double cfc_delay_s(const cfc_coef_t *c, double fs_hz);

@@ -76,6 +76,15 @@ int kin_init(kin_t *k, const kin_config_t *c, double fs_hz)
     return 0;
 }
 
+void kin_seed(kin_t *k, cs_real level)
+{
+    if (k->state != KIN_ARMED) return;
+    k->base = k->base_a = k->base_b = level;
+    k->a_prev = level;
+    k->alpha = 1;
+    k->learn_m = 0;
+}
+
 void kin_contact(kin_t *k, uint32_t at, cs_real lag_s)
 {
     if (k->state != KIN_ARMED || k->ct_state != KIN_CT_NONE) return;

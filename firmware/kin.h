@@ -194,6 +194,15 @@ void kin_rearm(kin_t *k);
  * or max_pre_n samples without one). */
 void kin_contact(kin_t *k, uint32_t at, cs_real lag_s);
 
+/* Armed: the zero level starts again from `level` (learning restarts),
+ * the input having stood at it: the logger seeds it from the first sample
+ * when that lies beyond learn_g (an offset the level could never learn). */
+void kin_seed(kin_t *k, cs_real level);
+
+/* m samples that will never come (a gap the logger could not fill): the
+ * sample count, and so every later index and time, moves on by m. */
+static inline void kin_skip(kin_t *k, uint32_t m) { k->n += m; }
+
 /* Maximum crush counted from contact rather than from the origin sample. */
 static inline cs_real kin_crush_from_contact(const kin_result_t *r, cs_real v0_ms)
 {

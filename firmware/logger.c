@@ -1,5 +1,6 @@
 /* logger.c - the logger state machine (see logger.h). */
 #include "logger_rec.h"
+#include "logger_in.h"
 #include <float.h>
 #include "cs_math.h"
 
@@ -36,6 +37,7 @@ void logger_cfg_default(logger_cfg_t *c, const hal_source_t *src)
     c->post_s = (cs_real)0.060;       /* the 50 ms ASI window plus margin */
     c->max_event_s = (cs_real)1.0;    /* barrier impacts with sliding last < 1 s */
     c->rearm = 1;
+    c->offset_g = (cs_real)1.0;       /* a calibrated crash channel sits within a few tenths of a g */
     c->t0_s = 0.0;
     kin_config_default(&c->kin, (double)src->rate_hz, src->v0_ms);
     c->model = 0;
@@ -46,15 +48,18 @@ int logger_init(logger_t *lg, const logger_cfg_t *c)
     static const logger_report_t none;
     double fs = (double)c->rate_hz;
     if (!(fs > 0) || (c->axes != 1 && c->axes != 3)) return -1;   /* logger.h: 1 or 3 axes */
-    if (!(c->quiet_g > 0) || !(c->quiet_s > 0) || !(c->max_event_s > 0) || !(c->post_s >= 0)) return -1;
+    if (!(c->quiet_g > 0) || !(c->quiet_s > 0) || !(c->max_event_s > 0) || !(c->post_s >= 0) || !(c->offset_g > 0))
+        return -1;
     lg->cfg = *c;
     lg->cfg.kin.v0_ms = c->v0_ms;   /* one impact speed for the whole logger */
     if (cfc_design(&lg->coef, c->cfc, fs, CFC_SAE) != 0) return -1;
     if (asi_init(&lg->asi, fs) != 0) return -1;
     if (kin_init(&lg->kin, &lg->cfg.kin, fs) != 0) return -1;
     cfc_bank_init(&lg->filt, &lg->coef, (cs_real)0);
-    for (int a = 0; a < CS_AXES; a++) lg->last_good[a] = 0;
     lg->range_g = c->range_g > 0 ? c->range_g : (cs_real)FLT_MAX;   /* 0 = no range check */
+    /* what enters the filters is within range_g (faults are replaced), so
+     * what leaves them is within its l1 gain times that (1% for float) */
+    asi_bound(&lg->asi, lg->range_g < (cs_real)FLT_MAX ? 1.01 * cfc_l1_gain(&lg->coef) * (double)lg->range_g : 1e300);
     lg->delay_s = (cs_real)cfc_delay_s(&lg->coef, fs);
     lg->t_base = c->t0_s - (double)lg->delay_s;
     lg->inv_fs = 1.0 / fs;
@@ -70,8 +75,8 @@ int logger_init(logger_t *lg, const logger_cfg_t *c)
     lg->contact_lag_s = (cs_real)((d - (double)lg->contact_delay_n) / fs);
     lg->state = LOGGER_ARMED;
     lg->ended = 0;
-    lg->n = 0;
-    lg->faults = lg->fault_kinds = lg->event_faults = 0;
+    lg->faults = lg->fault_kinds = lg->event_faults = lg->event_fault_kinds = 0;
+    for (int k = 0; k < LOGGER_FK_KINDS; k++) lg->fault_count[k] = lg->event_fault_count[k] = 0;
     lg->quiet_n = lg->post_n = 0;
     lg->quiet_need = samples_of(fs, (double)c->quiet_s);
     lg->post_need = samples_of(fs, (double)c->post_s);
@@ -87,6 +92,7 @@ int logger_init(logger_t *lg, const logger_cfg_t *c)
     lg->reports = 0;
     lg->report = lg->rec = none;
     lrec_init(lg);
+    lin_init(lg);
     /* PREDICT HOOK: off (-1) when v0 is unknown or the rate does not fit */
     lg->predicting = predict_init(&lg->pred, c->model, c->v0_ms, fs) == 0 && lg->pred.m;
     return 0;
@@ -223,6 +229,11 @@ static uint32_t summary_piece(logger_t *lg, uint32_t step)
     case 5:
         n += put_str(p, ", faults ");
         n += put_uint(p + n, r->faults);
+        if (r->event_faults) {
+            n += put_str(p + n, " (");
+            n += put_uint(p + n, r->event_faults);
+            n += put_str(p + n, " in the event: ASI and dv unreliable)");
+        }
         n += put_str(p + n, "\n");
         break;
     default:
@@ -239,8 +250,7 @@ static void start_event(logger_t *lg)
 {
     const kin_result_t *k = kin_result(&lg->kin);
     lg->seq++;
-    lg->event_start = lg->n - 1;
-    lg->event_faults = 0;
+    lg->event_start = lg->kin.n - 1;
     lg->quiet_n = lg->post_n = 0;
     lg->pulse_left = 1;
     asi_reset_max(&lg->asi);
@@ -258,6 +268,7 @@ static void start_event(logger_t *lg)
     r->origin = k->origin == KIN_ORIGIN_CONTACT ? LOGGER_ORIGIN_CONTACT
               : lg->cfg.contact ? LOGGER_ORIGIN_ONSET_NO_CONTACT : LOGGER_ORIGIN_ONSET;
     lg->head_step = 0;
+    lin_trigger(lg);
     lrec_open(lg);
 }
 
@@ -269,11 +280,9 @@ static void freeze(logger_t *lg, int reason)
     lg->snap_asi = asi_max(&lg->asi);
     lg->snap_asi_start = lg->asi.max_index - (lg->asi.n - 1u);
     lg->snap_reason = (uint8_t)reason;
-    lg->rec.samples = lg->n;
-    lg->rec.event_samples = lg->n - lg->event_start;
-    lg->rec.faults = lg->faults;
-    lg->rec.event_faults = lg->event_faults;
-    lg->rec.fault_kinds = lg->fault_kinds;
+    lg->rec.samples = lg->kin.n;
+    lg->rec.event_samples = lg->kin.n - lg->event_start;
+    lin_report(lg, &lg->rec);
     lg->erase_n = lg->cfg.rearm && !lg->ended ? lg->erase_units : 0;   /* room for the next event */
     lg->step = 0;
 }
@@ -362,61 +371,108 @@ static int report_step(logger_t *lg)
 
 /* ---- the tick ------------------------------------------------------------- */
 
-/* An unusual sample: the contact switch closed, or a fault (HAL flags, or
- * an axis beyond range, inf or NaN): the counts, and lg->last_good becomes
- * the sample to filter (the good axes' new values, the last good ones of
- * the others; once a fault is seen, the later axes of the sample are held
- * as well). Rare: out of the hot path. */
-static __attribute__((noinline)) void unusual(logger_t *lg, const hal_sample_t *s)
+/* The common path's one test (logger.h "Faults"), inline for 1 and for 3
+ * axes: the flags and the tick counter as expected, and on the sums over
+ * the axes of |a| and of the change d from the latest sample,
+ * sum|a| + w sum|d| <= rails, which bounds every axis inside the rails and
+ * the change within the slew limit (w = rails / L; +inf while the input
+ * stage is busy) and fails for inf and NaN. Passed: the waiting sample goes
+ * into x, the new one waits, each axis's change adds to its block's sum
+ * (the same arithmetic as logger_in.c's). */
+#if defined(__ARM_FP) && !defined(CS_REAL_DOUBLE) && CS_AXES == 3
+/* On the M4F the same arithmetic in the same order, the hot words in and out
+ * by one VLDM / VSTM (the compiler moves them one by one), a refusal a
+ * branch out of the block. */
+#define USUAL_TEST                                                              \
+    "eor %[t], %[t], %[n1]\n\t"                                                  \
+    "orrs %[t], %[t], %[f], lsl #29\n\t"   /* flags 0-2 and the tick */           \
+    "bne %l[refused]\n\t"                                                       \
+    "vcmpe.f32 s17, s1\n\t"                                                     \
+    "vmrs APSR_nzcv, fpscr\n\t"                                                 \
+    "bhi %l[refused]\n\t"                  /* > rails, or NaN */
+static inline __attribute__((always_inline)) int usual(logger_t *lg, const hal_sample_t *s, int axes,
+                                                       cs_real x[CS_AXES])
 {
-    /* contact: the origin for the kinematics, if the event has not begun
-     * (this sample is kin's next; the filter delays it by delay_s) */
-    if ((s->flags & HAL_SAMPLE_CONTACT) && lg->cfg.contact && lg->state == LOGGER_ARMED)
-        kin_contact(&lg->kin, lg->kin.n + lg->contact_delay_n, lg->contact_lag_s);
-    uint32_t kinds = 0;
-    if (s->flags & HAL_SAMPLE_MISSING) kinds |= LOGGER_FAULT_MISSING;
-    if (s->flags & HAL_SAMPLE_OVERLOAD) kinds |= LOGGER_FAULT_OVERLOAD;
-    for (int i = 0; i < lg->cfg.axes; i++) {
-        cs_real v = s->accel_g[i];
-        uint32_t k = kinds;
-        if (!(cs_fabs(v) <= lg->range_g))   /* one compare: beyond range, inf and NaN all fail it */
-            k |= cs_finite(v) ? LOGGER_FAULT_RANGE : LOGGER_FAULT_NONFINITE;
-        if (k)
-            kinds |= k;
-        else
-            lg->last_good[i] = v;
+    register float p0 __asm__("s2"), p1 __asm__("s3"), p2 __asm__("s4");
+    uint32_t f, t, n1 = lg->kin.n + 1u;
+    if (axes == CS_AXES) {
+        __asm__ goto("vldmia %[h], {s0-s7}\n\t"        /* w, rails, p0-p2, v0-v2 */
+                     "vldmia %[s], {s8-s10}\n\t"       /* a0-a2 */
+                     "ldrd %[f], %[t], [%[s], #12]\n\t"
+                     "vsub.f32 s14, s8, s2\n\t"
+                     "vsub.f32 s15, s9, s3\n\t"
+                     "vsub.f32 s16, s10, s4\n\t"
+                     "vabs.f32 s14, s14\n\t"
+                     "vabs.f32 s15, s15\n\t"
+                     "vabs.f32 s16, s16\n\t"
+                     "vadd.f32 s11, s5, s14\n\t"       /* v += |d| */
+                     "vadd.f32 s12, s6, s15\n\t"
+                     "vadd.f32 s13, s7, s16\n\t"
+                     "vadd.f32 s17, s14, s15\n\t"      /* t = sum |d| */
+                     "vadd.f32 s17, s17, s16\n\t"
+                     "vabs.f32 s18, s8\n\t"            /* m = sum |a| */
+                     "vabs.f32 s19, s9\n\t"
+                     "vadd.f32 s18, s18, s19\n\t"
+                     "vabs.f32 s19, s10\n\t"
+                     "vadd.f32 s18, s18, s19\n\t"
+                     "vmul.f32 s17, s17, s0\n\t"
+                     "vadd.f32 s17, s18, s17\n\t"      /* m + t w */
+                     USUAL_TEST
+                     "vstmia %[pv], {s8-s13}"            /* p = a, v */
+                     : "=t"(p0), "=t"(p1), "=t"(p2), [f] "=&r"(f), [t] "=&r"(t), "+m"(lg->in_hot)
+                     : [h] "r"(lg->in_hot), [s] "r"(s), [n1] "r"(n1), [pv] "r"(&lg->in_hot[2]), "m"(*s)
+                     : "s0", "s1", "s5", "s6", "s7", "s8", "s9", "s10", "s11", "s12", "s13", "s14", "s15",
+                       "s16", "s17", "s18", "s19", "cc"
+                     : refused);
+        x[0] = p0;
+        x[1] = p1;
+        x[2] = p2;
+    } else {
+        __asm__ goto("vldmia %[h], {s0-s3}\n\t"        /* w, rails, p0, v0 */
+                     "vldr.32 s8, [%[s]]\n\t"          /* a0 */
+                     "ldrd %[f], %[t], [%[s], #12]\n\t"
+                     "vsub.f32 s14, s8, s2\n\t"
+                     "vabs.f32 s14, s14\n\t"
+                     "vadd.f32 s9, s3, s14\n\t"        /* v += |d| */
+                     "vabs.f32 s18, s8\n\t"
+                     "vmul.f32 s17, s14, s0\n\t"
+                     "vadd.f32 s17, s18, s17\n\t"      /* |a| + |d| w */
+                     USUAL_TEST
+                     "vstmia %[pv], {s8-s9}"             /* p = a, v */
+                     : "=t"(p0), [f] "=&r"(f), [t] "=&r"(t), "+m"(lg->in_hot)
+                     : [h] "r"(lg->in_hot), [s] "r"(s), [n1] "r"(n1), [pv] "r"(&lg->in_hot[2]), "m"(*s)
+                     : "s0", "s1", "s3", "s8", "s9", "s14", "s17", "s18", "cc"
+                     : refused);
+        x[0] = p0;
     }
-    if (kinds) {
-        lg->faults++;
-        lg->fault_kinds |= kinds;
-        if (lg->state == LOGGER_IN_EVENT || lg->state == LOGGER_POST_EVENT) lg->event_faults++;
-    }
+    return 1;
+refused:
+    return 0;
 }
-
-/* Check, substitute and filter the axes of one sample into f. Inline twice,
- * for 1 and for 3 axes. One test
- * for the usual sample: the rounded sum of the magnitudes is at least the
- * largest one, and fails for inf and NaN too; unusual() sorts out the rest. */
-static inline __attribute__((always_inline)) void filter_axes(logger_t *lg, const hal_sample_t *s, int axes,
-                                                              cs_real f[CS_AXES])
+#else
+static inline __attribute__((always_inline)) int usual(logger_t *lg, const hal_sample_t *s, int axes,
+                                                       cs_real x[CS_AXES])
 {
-    cs_real x[CS_AXES], mag = 0;
+    cs_real *h = lg->in_hot, a[CS_AXES], v[CS_AXES], m = 0, t = 0;
 #pragma GCC unroll 3
     for (int i = 0; i < axes; i++) {
-        x[i] = s->accel_g[i];
-        mag = i ? mag + cs_fabs(x[i]) : cs_fabs(x[i]);
+        a[i] = s->accel_g[i];
+        cs_real d = cs_fabs(a[i] - h[2 + i]);
+        v[i] = h[2 + axes + i] + d;
+        m = i ? m + cs_fabs(a[i]) : cs_fabs(a[i]);
+        t = i ? t + d : d;
     }
-    if (__builtin_expect((s->flags & (HAL_SAMPLE_MISSING | HAL_SAMPLE_OVERLOAD | HAL_SAMPLE_CONTACT)) ||
-                             !(mag <= lg->range_g), 0)) {
-        unusual(lg, s);
+    if (__builtin_expect((s->flags << 29 | (s->tick ^ (lg->kin.n + 1u))) != 0 || !(m + t * h[LIN_W] <= h[LIN_RAILS]), 0))
+        return 0;
 #pragma GCC unroll 3
-        for (int i = 0; i < axes; i++) x[i] = lg->last_good[i];
-    } else {
-#pragma GCC unroll 3
-        for (int i = 0; i < axes; i++) lg->last_good[i] = x[i];
+    for (int i = 0; i < axes; i++) {
+        x[i] = h[2 + i];
+        h[2 + i] = a[i];
+        h[2 + axes + i] = v[i];
     }
-    cfc_bank_step(&lg->filt, axes, x, f);
+    return 1;
 }
+#endif
 
 /* Is any active axis loud (filtered |a| >= quiet_g)? In the pulse the x
  * axis usually is: tested first. */
@@ -427,29 +483,33 @@ static inline int loud_now(const logger_t *lg, const cs_real f[CS_AXES])
     return lg->cfg.axes == CS_AXES && (cs_fabs(f[1]) >= q || cs_fabs(f[2]) >= q);
 }
 
-/* One sample through the chain into f: filters, kinematics (also in REPORT:
- * kin's sample count stays the logger's), the ASI window (its maximum only
- * in the event: start_event resets it), the prediction. */
-static inline __attribute__((always_inline)) void take_sample(logger_t *lg, const hal_sample_t *s, cs_real f[CS_AXES])
+/* One sample x through the chain into f: filters, kinematics (also in
+ * REPORT: kin's sample count stays the logger's), the ASI window (its
+ * maximum only in the event: start_event resets it), the prediction, and
+ * every LOGGER_BLOCK samples the input stage's block checks. Returns the
+ * state after it. */
+static inline __attribute__((always_inline)) int take_sample(logger_t *lg, const cs_real x[CS_AXES], int axes,
+                                                             cs_real f[CS_AXES])
 {
     f[1] = f[2] = 0;
-    if (lg->cfg.axes == CS_AXES)
-        filter_axes(lg, s, CS_AXES, f);
-    else
-        filter_axes(lg, s, 1, f);
-    lg->n++;
+    cfc_bank_step(&lg->filt, axes, x, f);
     int st = lg->state;
     if (kin_step(&lg->kin, f[0]) != KIN_ARMED && st == LOGGER_ARMED && lg->kin.r.triggered) {
         start_event(lg);
         lg->state = st = LOGGER_IN_EVENT;
     }
     if (st == LOGGER_IN_EVENT || st == LOGGER_POST_EVENT) {
-        asi_step(&lg->asi, f);
+        if (axes == CS_AXES) asi_step(&lg->asi, f);
+        else asi_step1(&lg->asi, f[0]);
         if (lg->predicting)   /* PREDICT HOOK */
             predict_step(&lg->pred, kin_result(&lg->kin), &lg->asi);
-    } else {
+    } else if (axes == CS_AXES) {
         asi_push(&lg->asi, f);
+    } else {
+        asi_push1(&lg->asi, f[0]);
     }
+    if (!(lg->kin.n & (LOGGER_BLOCK - 1u))) lin_block(lg);   /* (it leaves the state alone) */
+    return st;
 }
 
 /* The event states' transitions; got = a sample came this tick. */
@@ -459,7 +519,7 @@ static void event_tick(logger_t *lg, int got, const cs_real f[CS_AXES])
     if (!got) {
         freeze(lg, LOGGER_END_SOURCE);
         lg->state = LOGGER_REPORT;
-    } else if (lg->n - lg->event_start >= lg->max_event_n) {
+    } else if (lg->kin.n - lg->event_start >= lg->max_event_n) {
         freeze(lg, LOGGER_END_MAX_LENGTH);
         lg->state = LOGGER_REPORT;
     } else if (loud_now(lg, f)) {
@@ -476,11 +536,19 @@ static void event_tick(logger_t *lg, int got, const cs_real f[CS_AXES])
     }
 }
 
+/* DONE: every later sample takes the input stage's path (+inf slew
+ * weight), which goes no further (slow_tick). */
+static void done(logger_t *lg)
+{
+    lg->state = LOGGER_DONE;
+    lg->in_hot[LIN_W] = __builtin_inff();
+}
+
 static void report_tick(logger_t *lg)
 {
     if (report_step(lg)) {
-        if (lg->ended || !lg->cfg.rearm) {
-            lg->state = LOGGER_DONE;
+        if ((lg->ended && !logger_pending(lg)) || !lg->cfg.rearm) {
+            done(lg);
         } else {
             kin_rearm(&lg->kin);
             lg->state = LOGGER_ARMED;
@@ -488,27 +556,88 @@ static void report_tick(logger_t *lg)
     }
 }
 
-/* The source has ended: close what is open. */
+void lg_process(logger_t *lg, const cs_real x[CS_AXES], uint32_t flags)
+{
+    /* contact: the origin for the kinematics, if the event has not begun
+     * (this sample is kin's next; the filter delays it by delay_s) */
+    if ((flags & HAL_SAMPLE_CONTACT) && lg->cfg.contact && lg->state == LOGGER_ARMED)
+        kin_contact(&lg->kin, lg->kin.n + lg->contact_delay_n, lg->contact_lag_s);
+    cs_real f[CS_AXES];
+    lg->pred.hold = lg->in.processed > 0;   /* a second sample this tick: the forecast waits */
+    if (lg->cfg.axes == CS_AXES)
+        take_sample(lg, x, CS_AXES, f);
+    else
+        take_sample(lg, x, 1, f);
+    lg->pred.hold = 0;
+    if (lg->state == LOGGER_IN_EVENT || lg->state == LOGGER_POST_EVENT) {
+        event_tick(lg, 1, f);
+        lg->in.event_ran = 1;
+    }
+}
+
+void lg_skip(logger_t *lg, uint32_t m)
+{
+    kin_skip(&lg->kin, m);
+    asi_skip(&lg->asi, m);
+}
+
+/* The rest of a tick the input stage took: a REPORT step unless an event
+ * step (its store operation) ran. */
+static __attribute__((noinline)) int slow_tick(logger_t *lg, const hal_sample_t *s)
+{
+    if (lg->state == LOGGER_DONE) return LOGGER_DONE;
+    lin_tick(lg, s);
+    if (lg->state == LOGGER_REPORT && !lg->in.event_ran) report_tick(lg);
+    return lg->state;
+}
+
+/* The source has ended: what the input stage holds, then close what is open. */
 static __attribute__((noinline)) int end_tick(logger_t *lg)
 {
     static const cs_real none[CS_AXES];
     lg->ended = 1;
-    if (lg->state == LOGGER_ARMED) lg->state = LOGGER_DONE;
+    if (lg->state == LOGGER_DONE) return LOGGER_DONE;
+    if (lin_flush(lg)) {
+        if (lg->state == LOGGER_REPORT && !lg->in.event_ran) report_tick(lg);
+        return lg->state;
+    }
+    if (lg->state == LOGGER_ARMED) done(lg);
     else if (lg->state == LOGGER_REPORT) report_tick(lg);
-    else if (lg->state != LOGGER_DONE) event_tick(lg, 0, none);
+    else event_tick(lg, 0, none);
     return lg->state;
 }
 
-int logger_tick(logger_t *lg)
+/* flatten: the chain's inline steps (filters, kinematics, ASI) in the one
+ * function, for each number of axes */
+__attribute__((flatten)) int logger_tick(logger_t *lg)
 {
-    if (lg->state == LOGGER_DONE) return LOGGER_DONE;
+    /* DONE: the source ended (end_tick says so), or, rearm off, the
+     * report is done and every sample refused (done()) */
     hal_sample_t s;
-    if (lg->ended || !hal_sample_read(&s)) return end_tick(lg);
-    cs_real f[CS_AXES];   /* the filtered sample */
-    take_sample(lg, &s, f);
-    int st = lg->state;
+    if (!hal_sample_read(&s)) return end_tick(lg);   /* (and stays ended: hal.h) */
+    cs_real x[CS_AXES], f[CS_AXES];   /* the sample into the filters, and out */
+    int st;
+    if (lg->cfg.axes == CS_AXES) {
+        if (!usual(lg, &s, CS_AXES, x)) return slow_tick(lg, &s);
+        st = take_sample(lg, x, CS_AXES, f);
+    } else {
+        if (!usual(lg, &s, 1, x)) return slow_tick(lg, &s);
+        st = take_sample(lg, x, 1, f);
+    }
     if (st == LOGGER_ARMED) return st;
     if (st == LOGGER_REPORT) report_tick(lg);
     else event_tick(lg, 1, f);
     return lg->state;
+}
+
+void logger_report_idle(const logger_t *lg, logger_report_t *r)
+{
+    static const logger_report_t none;
+    *r = none;
+    r->rate_hz = lg->cfg.rate_hz;
+    r->axes = lg->cfg.axes;
+    r->v0_kmh = lg->cfg.v0_ms * (cs_real)3.6;
+    r->delay_s = lg->delay_s;
+    r->samples = lg->kin.n;
+    lin_report(lg, r);
 }

@@ -39,11 +39,60 @@
  * few ms after contact where the pulse takes that long to reach the sensor,
  * so the crush misses v0 times those ms (NHTSA 10146: 3.4 ms, 5.4 cm).
  *
- * Faults: a sample whose HAL flags say MISSING or OVERLOAD, or an axis that is
- * NaN/inf or beyond +-range_g, is replaced by the last good value of that axis
- * (a hold is the least energy a substitute can inject into the integrals),
- * counted, and the logger runs on. report.faults counts faulty samples since
- * logger_init, report.event_faults those inside the event.
+ * Faults (the input stage, logger_in.c; firmware/README.md "Faults"). Every
+ * sample passes one combined test on the common path, and only a sample
+ * that fails it gets the detail: the HAL flags and the tick counter (hal.h)
+ * as expected, every axis within the channel's full scale range_g short of
+ * its last 1/512 (the rails), and the change from the previous sample
+ * within the slew limit L (below). The input stage holds one sample back
+ * (the core runs one sample behind the HAL), so a suspect sample is judged
+ * with both neighbours before it enters the filters. Kinds (LOGGER_FK_*),
+ * what is done, and report.fault_count[kind]:
+ *   missing   HAL_SAMPLE_MISSING: no value          } a run of unusable
+ *   overload  HAL_SAMPLE_OVERLOAD: saturated        } samples is filled by
+ *   nonfinite NaN or inf on an axis (a bit pattern  } interpolating between
+ *             that is no number)                    } the samples around it
+ *   range     an axis beyond +-range_g              } (held when it is longer
+ *   gap       lost: the tick counter jumped by n+1  } than LOGGER_FILL_MAX or
+ *             (n samples filled, the time base kept) } nothing follows)
+ *   repeat    the same tick again: dropped (not a sample of the record)
+ *   spike     one sample that leaves its neighbours by more than L while
+ *             they agree (the next one returns within L/4 of the one
+ *             before): replaced by their mean
+ *   bitflip   a spike that is one bit of a 16-bit converter of range_g
+ *             (its excursion within 1/8 of 2^k counts, k >= 6): counted
+ *             as a spike too
+ *   clip      two or more consecutive samples on the rails (an axis within
+ *             1/512 of range_g): flagged, kept
+ *   stuck     an axis without any change for a block (LOGGER_BLOCK samples)
+ *             though it showed a sensor's noise at rest (it moved in two
+ *             blocks in a row, armed and quiet), or, never live, sat beyond
+ *             1 g while a live axis moved: the block's samples, flagged
+ *   offset    the zero level beyond cfg.offset_g before the trigger (x:
+ *             kin.h's learnt level, removed from every figure; the first
+ *             sample seeds it when it lies beyond learn_g; y, z: the ASI
+ *             window's mean, flagged): counted per axis
+ * The slew limit L = max(range_g / 64, 8 x the mean change per sample of
+ * the last block, all axes summed) follows the signal's own activity (a
+ * crash's ringing moves tens of g per sample; quiet data a fraction of a g);
+ * on the 102 accelerometer channels of NHTSA test 10146 it marks no sample
+ * and finds bit flips from bit 9 up (firmware/README.md). A fault counts in
+ * report.faults (samples) and, from the origin (first contact or onset) to
+ * the close, in report.event_faults and event_fault_count[]: faults before
+ * the trigger are kept in a short list of runs (LOGGER_FAULT_RUNS) and
+ * those after the origin added at the trigger. Any fault in the event other
+ * than a repeat or a removed x offset makes the figures unreliable
+ * (report.unreliable: LOGGER_UNREL_ASI, LOGGER_UNREL_DV for delta-V, crush
+ * and rebound); a run whose every sample was faulty says so
+ * (report.all_faulty).
+ *
+ * Catching up: a filled run (lost or unusable samples) is processed two
+ * samples per tick, the samples that arrive meanwhile waiting in a queue of
+ * LOGGER_QUEUE (the longest fill, LOGGER_FILL_MAX, empties it in time); a
+ * gap longer than that is filled up to LOGGER_FILL_MAX and the rest skipped
+ * (the time base still counts it). While two samples are processed in a
+ * tick a forecast (predict.h) pauses, and the tick still does at most one
+ * store operation (a REPORT step waits for the next tick).
  *
  * Bounded work: each tick does one sample through the chain (O(1) in every
  * module) plus at most one record or REPORT step: the closing tick only
@@ -113,15 +162,49 @@ enum {
 /* Why an event closed. */
 enum { LOGGER_END_QUIET = 0, LOGGER_END_MAX_LENGTH = 1, LOGGER_END_SOURCE = 2 };
 
-/* Kinds of fault seen (report.fault_kinds bits). */
+/* Kinds of fault (see "Faults" above): report.fault_count[] by index,
+ * report.fault_kinds bits (LOGGER_FAULT_*). */
 enum {
-    LOGGER_FAULT_MISSING  = 1u << 0,  /* HAL_SAMPLE_MISSING */
-    LOGGER_FAULT_OVERLOAD = 1u << 1,  /* HAL_SAMPLE_OVERLOAD */
-    LOGGER_FAULT_NONFINITE = 1u << 2, /* NaN or inf */
-    LOGGER_FAULT_RANGE    = 1u << 3   /* |a| > range_g */
+    LOGGER_FK_MISSING = 0,
+    LOGGER_FK_OVERLOAD,
+    LOGGER_FK_NONFINITE,
+    LOGGER_FK_RANGE,
+    LOGGER_FK_GAP,
+    LOGGER_FK_REPEAT,
+    LOGGER_FK_SPIKE,
+    LOGGER_FK_BITFLIP,
+    LOGGER_FK_CLIP,
+    LOGGER_FK_STUCK,
+    LOGGER_FK_OFFSET,
+    LOGGER_FK_KINDS
+};
+#define LOGGER_FAULT_BIT(k) (1u << (k))
+enum {
+    LOGGER_FAULT_MISSING = 1u << LOGGER_FK_MISSING,
+    LOGGER_FAULT_OVERLOAD = 1u << LOGGER_FK_OVERLOAD,
+    LOGGER_FAULT_NONFINITE = 1u << LOGGER_FK_NONFINITE,
+    LOGGER_FAULT_RANGE = 1u << LOGGER_FK_RANGE,
+    LOGGER_FAULT_GAP = 1u << LOGGER_FK_GAP,
+    LOGGER_FAULT_REPEAT = 1u << LOGGER_FK_REPEAT,
+    LOGGER_FAULT_SPIKE = 1u << LOGGER_FK_SPIKE,
+    LOGGER_FAULT_BITFLIP = 1u << LOGGER_FK_BITFLIP,
+    LOGGER_FAULT_CLIP = 1u << LOGGER_FK_CLIP,
+    LOGGER_FAULT_STUCK = 1u << LOGGER_FK_STUCK,
+    LOGGER_FAULT_OFFSET = 1u << LOGGER_FK_OFFSET
 };
 
-#define LOGGER_REC_VERSION 4u  /* 4: checked frames, head at the trigger */
+/* Figures a fault in the event makes unreliable (report.unreliable bits). */
+enum { LOGGER_UNREL_ASI = 1u << 0, LOGGER_UNREL_DV = 1u << 1 };
+
+/* Name of a fault kind ("missing", ...), for consoles, reports and tests. */
+const char *logger_fault_name(int kind);
+
+#define LOGGER_BLOCK 32u        /* samples per block of the stuck and slew checks (a power of two) */
+#define LOGGER_QUEUE 128u       /* samples waiting while a fill is caught up */
+#define LOGGER_FILL_MAX (2u * (LOGGER_QUEUE - 4u))   /* longest run filled (250: 25 ms at 10 kHz) */
+#define LOGGER_FAULT_RUNS 8u    /* runs of faults before the trigger kept for the event's count */
+
+#define LOGGER_REC_VERSION 5u  /* 5: faults by kind; 4: checked frames, head at the trigger */
 #define LOGGER_SLOT_BYTES  4096u
 #define LOGGER_PULSE_HZ    1000         /* decimated pulse rate (target) */
 #define LOGGER_PULSE_LSB_G 0.01         /* g per pulse count: +-327 g */
@@ -138,6 +221,7 @@ typedef struct {
     cs_real post_s;       /* tail after the pulse (>= ASI window) */
     cs_real max_event_s;  /* longest event */
     int rearm;            /* after REPORT: 1 = ARMED again, 0 = DONE */
+    cs_real offset_g;     /* a zero level beyond this is an offset fault (1 g) */
     double t0_s;          /* time of sample 0 in the report's time base */
     kin_config_t kin;     /* onset / trigger levels (kin_config_default) */
     const lpm_model_t *model; /* PREDICT HOOK: vehicle model to predict with
@@ -152,8 +236,14 @@ typedef struct {
     uint32_t trigger_index;  /* sample at which the trigger fired */
     uint32_t event_samples;  /* trigger .. close */
     uint32_t faults;         /* faulty samples since init */
-    uint32_t event_faults;   /* faulty samples inside the event */
+    uint32_t event_faults;   /* faulty samples from the origin to the close */
     uint32_t fault_kinds;    /* LOGGER_FAULT_* seen since init */
+    uint32_t event_fault_kinds;            /* ... and in the event */
+    uint32_t fault_count[LOGGER_FK_KINDS]; /* by kind since init (see "Faults") */
+    uint32_t event_fault_count[LOGGER_FK_KINDS];
+    uint8_t unreliable;      /* LOGGER_UNREL_*: figures a fault in the event touched */
+    uint8_t all_faulty;      /* every sample of the run was faulty */
+    cs_real offset_g[CS_AXES]; /* zero levels at the trigger (x: removed), g */
     uint8_t end_reason;      /* LOGGER_END_* */
     uint8_t axes;
     uint8_t origin;          /* LOGGER_ORIGIN_*: what trigger_time_s and the integrals count from */
@@ -193,6 +283,11 @@ enum { LREC_HEAD = 0, LREC_SUMMARY = 1 };
     X(p.max_crush_m, FIELD_REAL, LREC_SUMMARY)  \
     X(p.t_max_crush_s, FIELD_REAL, LREC_SUMMARY) \
     X(p.asi, FIELD_REAL, LREC_SUMMARY)
+#define LOGGER_REC_KIND_(X, k) X(event_fault_count[k], FIELD_U32, LREC_SUMMARY)
+#define LOGGER_REC_COUNTS(X)                                                                             \
+    LOGGER_REC_KIND_(X, 0) LOGGER_REC_KIND_(X, 1) LOGGER_REC_KIND_(X, 2) LOGGER_REC_KIND_(X, 3)       \
+    LOGGER_REC_KIND_(X, 4) LOGGER_REC_KIND_(X, 5) LOGGER_REC_KIND_(X, 6) LOGGER_REC_KIND_(X, 7)       \
+    LOGGER_REC_KIND_(X, 8) LOGGER_REC_KIND_(X, 9) LOGGER_REC_KIND_(X, 10)
 #define LOGGER_REC_FIELDS(X)                    \
     X(rate_hz, FIELD_REAL, LREC_HEAD)           \
     X(axes, FIELD_U8, LREC_HEAD)                \
@@ -208,6 +303,12 @@ enum { LREC_HEAD = 0, LREC_SUMMARY = 1 };
     X(faults, FIELD_U32, LREC_SUMMARY)          \
     X(event_faults, FIELD_U32, LREC_SUMMARY)    \
     X(fault_kinds, FIELD_U32, LREC_SUMMARY)     \
+    X(event_fault_kinds, FIELD_U32, LREC_SUMMARY) \
+    X(unreliable, FIELD_U8, LREC_SUMMARY)       \
+    LOGGER_REC_COUNTS(X)                        \
+    X(offset_g[0], FIELD_REAL, LREC_SUMMARY)    \
+    X(offset_g[1], FIELD_REAL, LREC_SUMMARY)    \
+    X(offset_g[2], FIELD_REAL, LREC_SUMMARY)    \
     X(end_reason, FIELD_U8, LREC_SUMMARY)       \
     X(crush_known, FIELD_INT, LREC_SUMMARY)     \
     X(separated, FIELD_INT, LREC_SUMMARY)       \
@@ -234,6 +335,7 @@ enum {
     LREC_SUMMARY_FRAMES = (LOGGER_REC_FIELDS_N - LOGGER_REC_HEAD_N + EVREC_WORDS_PER - 1) / EVREC_WORDS_PER
 };
 _Static_assert(PREDICT_MAX == 3, "LOGGER_REC_FIELDS lists pred[0..PREDICT_MAX-1]");
+_Static_assert(LOGGER_FK_KINDS == 11, "LOGGER_REC_COUNTS lists event_fault_count[0..LOGGER_FK_KINDS-1]");
 
 /* The table itself (logger.c), LOGGER_REC_FIELDS_N entries. */
 extern const field_t logger_rec_fields[];
@@ -242,19 +344,63 @@ extern const field_t logger_rec_fields[];
 /* pulse samples a record holds: the frames left after ID, head, summary, seal */
 #define LOGGER_PULSE_MAX (EVREC_SAMPLES_PER * (LOGGER_SLOT_FRAMES - 2u - LREC_HEAD_FRAMES - LREC_SUMMARY_FRAMES))
 
+/* One entry of the input stage's queue: a sample, or a hole (a run of
+ * samples lost or unusable, filled when it is processed). */
+typedef struct {
+    cs_real a[CS_AXES];      /* the sample's values (a hole: unused) */
+    uint32_t run;            /* 0: a sample; else the hole's samples still to fill */
+    uint32_t skip;           /* a hole: samples skipped after it (beyond LOGGER_FILL_MAX) */
+    uint16_t kinds;          /* LOGGER_FAULT_* found on arrival */
+    uint16_t flags;          /* HAL_SAMPLE_CONTACT */
+} lin_entry_t;
+
+/* A run of faulty samples before the trigger: samples [first, first + n). */
+typedef struct {
+    uint32_t first, n, kinds;
+} lin_run_t;
+
+/* The input stage's state but for its hot words and its queue (logger_in.c). */
+typedef struct {
+    uint32_t head, count;        /* the queue, logger_t.in_q (in the common path: empty) */
+    int fast;                    /* the common path's state: one plain sample waits, in in_hot */
+    int started;                 /* a sample has arrived */
+    uint32_t tick;               /* the latest arrival's tick */
+    cs_real held[CS_AXES];       /* the latest sample into the filters */
+    cs_real slew, w;             /* slew limit L (g, axes summed) and rails / L */
+    cs_real slew_min;            /* range_g / 64 */
+    cs_real range, rails, lsb;   /* range_g, the rails (1/512 short of it), a 16-bit converter's step */
+    uint32_t clip_tick[CS_AXES], clip_n[CS_AXES];   /* each axis's run on the rails */
+    uint32_t queued;             /* samples the queue stands for (holes count their run) */
+    uint32_t arrived;            /* samples arrived, up to the first block */
+    uint8_t priming;             /* the first block waits: its zero levels decide the seeds */
+    uint8_t live;                /* axes with a sensor's noise (moved in two blocks at rest) */
+    uint8_t moved;               /* axes that moved in the last block at rest */
+    uint8_t block_bad;           /* an unusable sample in this block: no stuck verdict */
+    uint32_t block_faulty;       /* samples of this block counted faulty already */
+    uint8_t processed;           /* samples processed in this tick */
+    uint8_t event_ran;           /* an event step ran in this tick (its store operation) */
+    uint8_t off_y_z;             /* a y or z offset in this event (the ASI keeps it) */
+    lin_run_t runs[LOGGER_FAULT_RUNS];
+    uint32_t runs_n;             /* runs kept (a ring: the latest LOGGER_FAULT_RUNS) */
+    int32_t asi_off_q;           /* x offset taken off the ASI window, counts */
+} lin_t;
+
 typedef struct {
     logger_cfg_t cfg;
     int state;
     int ended;                   /* the source has ended */
-    uint32_t n;                  /* samples consumed */
-    /* What every tick touches comes first (short offsets on the M4F); the
-     * ASI window's slots (the end of asi_t) and the report state after. */
+    /* What every tick touches comes first (short offsets on the M4F). The
+     * input stage's hot words: the slew weight w (+inf while the queue is
+     * busy: every sample takes the detail), the rails, then per axis the
+     * latest good sample and its block's summed change (1 axis: p0 v0;
+     * 3 axes: p0 p1 p2 v0 v1 v2), moved by one VLDM / VSTM. */
+    cs_real in_hot[2 + 2 * CS_AXES];
     cfc_coef_t coef;
     cfc_bank_t filt;             /* the axes' CFC filters */
-    cs_real last_good[CS_AXES];
     cs_real delay_s;
     cs_real range_g;             /* full scale in use (FLT_MAX: none) */
-    uint32_t faults, fault_kinds, event_faults;
+    uint32_t faults, fault_kinds, event_faults, event_fault_kinds;
+    uint32_t fault_count[LOGGER_FK_KINDS], event_fault_count[LOGGER_FK_KINDS];
     uint32_t quiet_n, quiet_need, post_n, post_need, max_event_n;
     uint32_t event_start;        /* sample index of the trigger */
     uint32_t seq;                /* the latest event's sequence number */
@@ -262,6 +408,7 @@ typedef struct {
     uint32_t head_step;          /* record head steps done (LREC_HEAD_FRAMES + 2 in all) */
     uint32_t step;               /* REPORT progress */
     int predicting;              /* PREDICT HOOK: pred has a model (the flag near the hot fields) */
+    lin_t in;                    /* the input stage */
     kin_t kin;
     asi_t asi;
     predict_t pred;              /* PREDICT HOOK: the on-logger prediction */
@@ -286,10 +433,11 @@ typedef struct {
     uint32_t line_n;
     uint32_t reports;            /* reports completed */
     logger_report_t report;      /* the latest event's figures */
+    lin_entry_t in_q[LOGGER_QUEUE];   /* the input stage's queue */
 } logger_t;
 
 /* Defaults for a source: CFC 180, quiet 1 g for 10 ms, tail 60 ms, event at
- * most 1 s, rearm, t0 = 0, kin_config_default's levels. */
+ * most 1 s, rearm, t0 = 0, offsets beyond 1 g, kin_config_default's levels. */
 void logger_cfg_default(logger_cfg_t *c, const hal_source_t *src);
 
 /* Arm: find the newest record in the store, erase the slot of the next.
@@ -301,8 +449,19 @@ int logger_init(logger_t *lg, const logger_cfg_t *c);
  * after the tick; LOGGER_DONE once the source ended and all is written. */
 int logger_tick(logger_t *lg);
 
+/* Samples processed since logger_init (the input stage holds one more back):
+ * the kinematics' count, which is the logger's. */
+static inline uint32_t logger_samples(const logger_t *lg) { return lg->kin.n; }
+
+/* Samples the input stage holds back (the waiting one, a queue, holes). */
+static inline uint32_t logger_pending(const logger_t *lg) { return lg->in.fast ? 1u : lg->in.queued; }
+
 /* Name of a state, for consoles and tests. */
 const char *logger_state_name(int state);
+
+/* The report of a run without an event (triggered = 0): the source's
+ * description and the faults seen. */
+void logger_report_idle(const logger_t *lg, logger_report_t *r);
 
 /* Read the event record in bytes[0..n) (a slot) into rep; pulse_out (may be
  * NULL) receives up to pulse_cap samples in g. Returns the pulse samples in

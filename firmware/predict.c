@@ -10,6 +10,7 @@ void predict_reset(predict_t *p)
 {
     p->started = 0;
     p->busy = 0;
+    p->hold = 0;
     p->hist_next = 0;
     p->next = 0;
     p->n_done = 0;
@@ -190,6 +191,7 @@ void predict_step(predict_t *p, const kin_result_t *r, const asi_t *w)
         p->started = 1;
     }
     if (p->busy) {
+        if (p->hold) return;
         for (uint32_t left = p->spt; left;) {
             uint32_t n = (p->sub == 0 && left >= PREDICT_SUBSTEPS) ? PREDICT_SUBSTEPS : 1;
             if (advance(p, n)) {

@@ -98,6 +98,8 @@ typedef struct {
     int started;               /* the event's history is set up */
     /* the forecast in progress */
     int busy;
+    int hold;                  /* set by the caller: a busy forecast does not advance this tick
+                                * (the logger's second sample of a catching-up tick) */
     lpm_state_t s;
     cs_real fw[PREDICT_WIN_MAX + 1]; /* modelled grid velocities, by grid index */
     uint32_t j0, fj;           /* grid index of the start and of the model now */
@@ -123,7 +125,7 @@ int predict_init(predict_t *p, const lpm_model_t *m, cs_real v0_ms, double fs_hz
 /* Forget the event (keep the configuration), e.g. when the logger rearms. */
 void predict_reset(predict_t *p);
 
-/* One tick, after kin_step and asi_step: r = the kinematics so far, w = the
+/* One sample, after kin_step and asi_step: r = the kinematics so far, w = the
  * logger's ASI window, whose maximum (the ASI measured in the event so far)
  * is read only on the tick a forecast starts. Does nothing before the
  * trigger, without v0 (crush unknown), or when forecasting is over. */

@@ -42,6 +42,18 @@
  * A sample that is late is a fault the port reports (HAL_SAMPLE_MISSING),
  * not a reason to stall.
  *
+ * Tick counter: every sample carries hal_sample_t.tick, the sampling period
+ * it was taken in, counted by the converter's own clock from the first
+ * sample the port delivers (tick 0), modulo 2^32. Consecutive samples
+ * differ by 1. A sample the converter took but the port lost (a DMA
+ * overrun, a dropped packet) is not delivered, and the next one's tick
+ * jumps by more than 1: the core sees the gap, fills it and keeps its time
+ * base (logger.h). A sample delivered twice carries the same tick twice: the
+ * core drops the repeat. A port that knows the slot but has no value
+ * delivers it with its tick and HAL_SAMPLE_MISSING. A port without a
+ * hardware counter counts the samples it delivers (then it can show
+ * repeats, not losses).
+ *
  * Contact input: the contact switch a test logger has (a tape switch on the
  * bumper or the barrier face, closing at first contact: t = 0 of every
  * NHTSA and ISO-MME record). A port that has one says so (src.contact) and
@@ -97,6 +109,7 @@ enum {
 typedef struct {
     cs_real accel_g[3];  /* x, y, z in g, SAE J211 signs (frontal decel < 0) */
     uint32_t flags;      /* HAL_SAMPLE_* as reported by the channel */
+    uint32_t tick;       /* sampling period of this sample (the tick counter above) */
 } hal_sample_t;
 
 typedef struct {

@@ -69,10 +69,43 @@ static const char *origin_text(int origin)
 
 static const char *no_v0_note = "impact speed unknown: crush and rebound need v0 (give --v0 KMH)";
 
+/* {"missing":N,...}: every kind */
+static void jcounts(out_t *o, const char *key, const uint32_t *count)
+{
+    put(o, ",\"%s\":{", key);
+    for (int k = 0; k < LOGGER_FK_KINDS; k++)
+        put(o, "%s\"%s\":%lu", k ? "," : "", logger_fault_name(k), (unsigned long)count[k]);
+    put(o, "}");
+}
+
+/* "missing 100, spike 1": the kinds that were seen */
+static void tcounts(out_t *o, const uint32_t *count)
+{
+    int first = 1;
+    for (int k = 0; k < LOGGER_FK_KINDS; k++)
+        if (count[k]) {
+            put(o, "%s%s %lu", first ? "" : ", ", logger_fault_name(k), (unsigned long)count[k]);
+            first = 0;
+        }
+}
+
+/* What the faults did to the figures (a short clause). */
+static const char *unreliable_text(int u)
+{
+    switch (u & (LOGGER_UNREL_ASI | LOGGER_UNREL_DV)) {
+    case LOGGER_UNREL_ASI | LOGGER_UNREL_DV: return "ASI, delta-V, crush and rebound";
+    case LOGGER_UNREL_ASI: return "ASI";
+    case LOGGER_UNREL_DV: return "delta-V, crush and rebound";
+    default: return "";
+    }
+}
+
 int report_json(char *buf, size_t n, const logger_report_t *r, const report_meta_t *m)
 {
     out_t o = {buf, n, 0, n == 0};
-    int ev = r->triggered, ck = ev && r->crush_known;
+    /* ev: an event; fig: its figures are known (a record cut before its
+     * summary was written has the head alone) */
+    int ev = r->triggered, fig = ev && !(r->cut && !r->samples), ck = fig && r->crush_known;
     put(&o, "{\"source\":");
     jstr(&o, m->source);
     put(&o, ",\"samples\":%lu,\"rate_hz\":%.9g,\"axes\":%u,\"events\":%lu,\"triggered\":%s",
@@ -82,22 +115,33 @@ int report_json(char *buf, size_t n, const logger_report_t *r, const report_meta
     put(&o, ",\"origin\":");
     if (ev) jstr(&o, origin_name(r->origin)); else put(&o, "null");
     put(&o, ",\"contact_input\":%s", r->origin != LOGGER_ORIGIN_ONSET ? "true" : "false");
-    num(&o, "asi", r->asi, ev);
-    num(&o, "asi_time_s", r->asi_time_s, ev);
+    num(&o, "asi", r->asi, fig);
+    num(&o, "asi_time_s", r->asi_time_s, fig);
     put(&o, ",\"asi_class\":");
-    if (ev) jstr(&o, r->asi_class); else put(&o, "null");
-    num(&o, "delta_v_kmh", r->delta_v_kmh, ev);
+    if (fig) jstr(&o, r->asi_class); else put(&o, "null");
+    num(&o, "delta_v_kmh", r->delta_v_kmh, fig);
     num(&o, "max_crush_m", r->max_crush_m, ck);
     num(&o, "t_max_crush_s", r->t_max_crush_s, ck);
     num(&o, "rebound_kmh", r->rebound_kmh, ck && r->separated);
-    put(&o, ",\"separated\":%s", ev && r->separated ? "true" : "false");
-    num(&o, "peak_g", r->peak_g, ev);
-    num(&o, "t_peak_s", r->t_peak_s, ev);
+    put(&o, ",\"separated\":%s", fig && r->separated ? "true" : "false");
+    num(&o, "peak_g", r->peak_g, fig);
+    num(&o, "t_peak_s", r->t_peak_s, fig);
     num(&o, "v0_kmh", r->v0_kmh, r->v0_kmh > 0);
     num(&o, "mass_kg", m->mass_kg, m->mass_kg > 0);
     put(&o, ",\"faults\":%lu,\"event_faults\":%lu", (unsigned long)r->faults, (unsigned long)r->event_faults);
+    jcounts(&o, "fault_counts", r->fault_count);
+    jcounts(&o, "event_fault_counts", r->event_fault_count);
+    put(&o, ",\"unreliable\":[%s%s%s]", r->unreliable & LOGGER_UNREL_ASI ? "\"asi\"" : "",
+        (r->unreliable & LOGGER_UNREL_ASI) && (r->unreliable & LOGGER_UNREL_DV) ? "," : "",
+        r->unreliable & LOGGER_UNREL_DV ? "\"delta_v\"" : "");
+    put(&o, ",\"all_faulty\":%s", r->all_faulty ? "true" : "false");
+    if (fig)
+        put(&o, ",\"zero_g\":[%.9g,%.9g,%.9g]", (double)r->offset_g[0], (double)r->offset_g[1], (double)r->offset_g[2]);
+    else
+        put(&o, ",\"zero_g\":null");
+    put(&o, ",\"cut\":%s", r->cut ? "true" : "false");
     put(&o, ",\"end\":");
-    if (ev) jstr(&o, end_name(r->end_reason)); else put(&o, "null");
+    if (fig) jstr(&o, end_name(r->end_reason)); else put(&o, "null");
     put(&o, ",\"filter\":\"CFC 180 causal\",\"filter_delay_s\":%.9g,\"stored\":%s",
         (double)r->delay_s, ev && r->stored ? "true" : "false");
     put(&o, ",\"predictions\":[");
@@ -114,7 +158,13 @@ int report_json(char *buf, size_t n, const logger_report_t *r, const report_meta
     } else {
         put(&o, "null");
     }
-    if (ev && !r->crush_known) {
+    if (r->all_faulty) {
+        put(&o, ",\"note\":");
+        jstr(&o, "no usable data: every sample was faulty");
+    } else if (ev && !fig) {
+        put(&o, ",\"note\":");
+        jstr(&o, "the power failed before the event's figures were written: the record holds its head and pulse");
+    } else if (ev && !r->crush_known) {
         put(&o, ",\"note\":");
         jstr(&o, no_v0_note);
     }
@@ -140,9 +190,21 @@ int report_text(char *buf, size_t n, const logger_report_t *r, const report_meta
     } else {
         put(&o, "  impact speed   unknown\n");
     }
+    if (r->all_faulty) {
+        put(&o, "\n  No usable data: every one of the %lu samples was faulty (", (unsigned long)m->samples);
+        tcounts(&o, r->fault_count);
+        put(&o, ").\n");
+        return o.bad ? -1 : (int)o.k;
+    }
     if (!r->triggered) {
         put(&o, "\n  No impact detected: the x axis never passed the trigger level.\n");
-        put(&o, "  faults         %lu samples flagged and replaced\n", (unsigned long)r->faults);
+        put(&o, "  faults         %lu samples flagged", (unsigned long)r->faults);
+        if (r->faults) {
+            put(&o, " (");
+            tcounts(&o, r->fault_count);
+            put(&o, ")");
+        }
+        put(&o, "\n");
         return o.bad ? -1 : (int)o.k;
     }
     /* the trigger's sample on the raw axis: its index less the filter delay */
@@ -150,6 +212,12 @@ int report_text(char *buf, size_t n, const logger_report_t *r, const report_meta
     put(&o, "\nEvent %lu of %lu: first contact at t = %+.4f s (%s; trigger fired %.1f ms later)\n",
         (unsigned long)r->seq, (unsigned long)m->events, (double)r->trigger_time_s, origin_text(r->origin),
         1e3 * (t_trigger - (double)r->trigger_time_s));
+    if (r->cut && !r->samples) {
+        put(&o, "  record         cut: the power failed before its figures were written; it holds the head\n"
+                "                 and %lu pulse samples at %.0f Hz\n",
+            (unsigned long)r->pulse_n, fs / (double)(r->pulse_decim ? r->pulse_decim : 1));
+        return o.bad ? -1 : (int)o.k;
+    }
     put(&o, "  closed by      %s, %.1f ms after the trigger\n",
         r->end_reason == LOGGER_END_QUIET ? "quiet signal" :
         r->end_reason == LOGGER_END_MAX_LENGTH ? "maximum event length" : "end of recording",
@@ -169,8 +237,20 @@ int report_text(char *buf, size_t n, const logger_report_t *r, const report_meta
     }
     put(&o, "  peak           %.1f g at t = %+.4f s (x, CFC 180)\n", (double)r->peak_g, (double)r->t_peak_s);
     put(&o, "\nData quality\n");
-    put(&o, "  faults         %lu samples flagged and replaced (%lu in the event)\n",
-        (unsigned long)r->faults, (unsigned long)r->event_faults);
+    put(&o, "  faults         %lu samples flagged (%lu in the event)\n", (unsigned long)r->faults,
+        (unsigned long)r->event_faults);
+    if (r->event_fault_kinds) {
+        put(&o, "  in the event   ");
+        tcounts(&o, r->event_fault_count);
+        put(&o, "\n");
+    }
+    if (r->unreliable)
+        put(&o, "  UNRELIABLE     %s: faults from first contact to the close (filled, replaced or kept)\n",
+            unreliable_text(r->unreliable));
+    if (r->event_fault_kinds & LOGGER_FAULT_OFFSET)
+        put(&o, "  zero level     x %+.2f g (removed), y %+.2f g, z %+.2f g at the trigger\n", (double)r->offset_g[0],
+            (double)r->offset_g[1], (double)r->offset_g[2]);
+    if (r->cut) put(&o, "  record         cut: the power failed while it was written; what it holds is shown\n");
     put(&o, "  event record   %s", r->stored ? "stored" : "NOT stored");
     if (r->stored)
         put(&o, ", summary + %lu pulse samples at %.0f Hz", (unsigned long)r->pulse_n,

@@ -11,9 +11,13 @@
  * switch, "onset": the detected onset), contact_input (the source has a
  * contact switch), asi, asi_time_s, asi_class, delta_v_kmh,
  * max_crush_m, t_max_crush_s, rebound_kmh, separated, peak_g, t_peak_s,
- * v0_kmh, mass_kg, faults, event_faults, end, filter, filter_delay_s,
- * stored, predictions, note. Crush, its time, rebound, v0 and mass are null
- * when unknown; with no event every event figure is null.
+ * v0_kmh, mass_kg, faults, event_faults, fault_counts and
+ * event_fault_counts (every kind of firmware/logger.h "Faults" by name),
+ * unreliable (the figures a fault in the event touched: "asi", "delta_v"),
+ * all_faulty, zero_g (the zero levels at the trigger, x y z), cut (a record
+ * read back after a power cut), end, filter, filter_delay_s, stored,
+ * predictions, note. Crush, its time, rebound, v0 and mass are null when
+ * unknown; with no event every event figure is null.
  */
 #ifndef REPORT_H
 #define REPORT_H

@@ -4,7 +4,7 @@
  * staging buffer that stands for the ADC's DMA ring; refills happen inside
  * hal_sample_read, between ticks, like a DMA half-transfer. Contact input:
  * the contact switch's pin, latched by its edge interrupt and handed out
- * with the converter's sample; on the bench board the tape carries it (its
+ * with the converter's sample and its tick counter (hal.h); on the bench board the tape carries it (its
  * header says whether the switch is wired, each sample's flags its
  * closing). The stated default, a board without the switch, is
  * src.contact = 0: the core counts from the onset it detects. Paced mode (the
@@ -28,7 +28,7 @@
 #include "tape.h"
 #include "bench_hal.h"
 
-#define STAGE_SAMPLES 128   /* 2 KB staging ring */
+#define STAGE_SAMPLES 128   /* 2.5 KB staging ring */
 _Static_assert(STAGE_SAMPLES * TAPE_SAMPLE_BYTES >= TAPE_MODEL_BYTES, "model block read through the ring");
 
 extern uint8_t __evstore_start[], __evstore_size[];
@@ -147,6 +147,7 @@ int hal_sample_read(hal_sample_t *s)
     const uint8_t *p = hal.stage + hal.pos++ * TAPE_SAMPLE_BYTES;
     for (int i = 0; i < 3; i++) s->accel_g[i] = rdf(p + 4 * i);
     s->flags = rd32(p + 12);
+    s->tick = rd32(p + 16);
     hal.in_tick = 1;
     hal.t_start = TIMER0->value;
     return 1;

@@ -106,15 +106,8 @@ int main(void)
     bench_tick_close();
     if (st->ticks != closed) account(kind, st->last);
     if (bench_stats()->truncated) { err("firmware: the tape ended early (truncated file)\n"); return 5; }
-    if (!seen) {   /* as replay_run reports a run without an event */
-        first.rate_hz = cfg.rate_hz;
-        first.axes = cfg.axes;
-        first.v0_kmh = cfg.v0_ms * (cs_real)3.6;
-        first.faults = logger.faults;
-        first.fault_kinds = logger.fault_kinds;
-        first.delay_s = logger.delay_s;
-    }
-    report_meta_t meta = { bench.source, bench.t0_s, bench.mass_kg, logger.n, seen };
+    if (!seen) logger_report_idle(&logger, &first);   /* as replay_run reports a run without an event */
+    report_meta_t meta = { bench.source, bench.t0_s, bench.mass_kg, logger_samples(&logger), seen };
     int n = json ? report_json(text, sizeof text, &first, &meta) : report_text(text, sizeof text, &first, &meta);
     if (n < 0) { err("firmware: report too long\n"); return 4; }
     sh_write(sh_stdout(), text, (size_t)n);

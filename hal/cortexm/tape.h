@@ -6,7 +6,7 @@
  * emulated core sees exactly the float samples and configuration the host
  * float build sees. Little-endian, 4-byte fields unless noted:
  *
- *   header  (TAPE_HEADER_BYTES) magic "CSTAPE02", u32 n_samples,
+ *   header  (TAPE_HEADER_BYTES) magic "CSTAPE03", u32 n_samples,
  *           f32 rate_hz, u32 axes, f32 v0_ms, f32 range_g,
  *           f64 t0_s (time of sample 0 in the recording), u32 options
  *           (TAPE_MODEL: a model block follows; TAPE_CONTACT: the board's
@@ -14,9 +14,11 @@
  *           char[128] source name (NUL-padded)
  *   model   (TAPE_MODEL_BYTES, only when has_model) the vehicle model for
  *           the prediction, lpm_model_t field by field (tape_put_model)
- *   samples n_samples x { f32 ax, f32 ay, f32 az, u32 flags }: flags are
- *           HAL_SAMPLE_*, the contact switch's closing included (the level
- *           of its pin as the converter's interrupt latched it)
+ *   samples n_samples x { f32 ax, f32 ay, f32 az, u32 flags, u32 tick }:
+ *           flags are HAL_SAMPLE_*, the contact switch's closing included
+ *           (the level of its pin as the converter's interrupt latched it);
+ *           tick is the converter's sample counter (hal.h), so a tape made
+ *           with lost or repeated samples shows them as the board would
  *
  * The model on a product logger sits in its configuration flash page; the
  * bench board loads it from the tape into RAM before the run starts.
@@ -27,11 +29,11 @@
 #include <stdint.h>
 #include "lpm.h"
 
-#define TAPE_MAGIC "CSTAPE02"
+#define TAPE_MAGIC "CSTAPE03"
 enum { TAPE_MODEL = 1u << 0, TAPE_CONTACT = 1u << 1 };   /* header options */
 #define TAPE_NAME_BYTES 128u
 #define TAPE_HEADER_BYTES (48u + TAPE_NAME_BYTES)
-#define TAPE_SAMPLE_BYTES 16u
+#define TAPE_SAMPLE_BYTES 20u
 #define TAPE_ELEM_BYTES (4u + 4u + 32u + 32u + 4u + 4u)
 #define TAPE_MODEL_BYTES (4u + 4u * LPM_MAX_MASS + TAPE_ELEM_BYTES * LPM_MAX_ELEM)
 

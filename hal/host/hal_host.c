@@ -12,6 +12,19 @@ static struct {
     hal_host_opts_t opt;
     size_t pos;
     struct timespec start;
+    double start_s;                 /* the pacing clock at open */
+    hal_host_pacing_t pacing;
+    hal_faults_t faults;
+    size_t fed;                     /* feed samples taken (the next one's tick) */
+    int copies;                     /* hand-outs left of the current sample */
+    double cur[3];                  /* the current sample, faults applied */
+    uint32_t cur_flags;
+    size_t cur_index;               /* its index in the feed (the tick, before wrapping) */
+    int cur_first;                  /* the next hand-out is its first */
+    double ahead[3];                /* the feed's next sample (jitter) */
+    uint32_t ahead_flags;
+    int have_ahead;
+    size_t cut_fault;               /* feed index of an injected power cut */
     size_t out_n, out_dropped;
     char out[HAL_HOST_OUT + 1];
     uint8_t store[HAL_HOST_STORE];
@@ -26,6 +39,21 @@ static double seconds_since(const struct timespec *t0)
     struct timespec now;
     clock_gettime(CLOCK_MONOTONIC, &now);
     return (double)(now.tv_sec - t0->tv_sec) + 1e-9 * (double)(now.tv_nsec - t0->tv_nsec);
+}
+
+static double pace_clock(void)
+{
+    return H.opt.clock_s ? H.opt.clock_s(H.opt.clock_ctx) : seconds_since(&H.start);
+}
+
+static void pace_sleep(double s)
+{
+    if (H.opt.sleep_s) {
+        H.opt.sleep_s(H.opt.clock_ctx, s);
+        return;
+    }
+    struct timespec ts = {(time_t)s, (long)((s - (double)(time_t)s) * 1e9)};
+    nanosleep(&ts, NULL);
 }
 
 static int arrays_next(void *ctx, double accel_g[3], uint32_t *flags)
@@ -75,7 +103,15 @@ static int open_feed(const hal_host_feed_t *feed, const hal_host_opts_t *o, int 
     H.ops = 0;
     H.off = 0;
     H.cut_at = H.cut_op = SIZE_MAX;
+    hal_faults_setup(&H.faults, H.opt.faults, H.opt.faults ? H.opt.n_faults : 0, feed->t0_s, feed->rate_hz,
+                     H.opt.range_g);
+    H.cut_fault = hal_faults_cut(&H.faults);
+    H.fed = 0;
+    H.copies = 0;
+    H.have_ahead = 0;
+    memset(&H.pacing, 0, sizeof H.pacing);
     clock_gettime(CLOCK_MONOTONIC, &H.start);
+    H.start_s = pace_clock();
     return 0;
 }
 
@@ -89,6 +125,10 @@ void hal_host_close(void)
 }
 
 size_t hal_host_position(void) { return H.pos; }
+
+double hal_host_range_g(void) { return H.faults.range_g; }
+
+void hal_host_pacing(hal_host_pacing_t *p) { *p = H.pacing; }
 
 const char *hal_host_console(size_t *dropped)
 {
@@ -120,32 +160,76 @@ int hal_source(hal_source_t *src)
     src->rate_hz = (cs_real)H.feed->rate_hz;
     src->axes = (uint8_t)H.feed->axes;
     src->v0_ms = (cs_real)H.opt.v0_ms;
-    src->range_g = (cs_real)H.opt.range_g;
+    src->range_g = (cs_real)H.faults.range_g;
     src->contact = H.contact_at != SIZE_MAX;
     return 0;
+}
+
+/* The feed's next sample into a[], *flags; 0 at its end. */
+static int feed_next(double a[3], uint32_t *flags)
+{
+    a[0] = a[1] = a[2] = 0;
+    *flags = HAL_SAMPLE_OK;
+    return H.feed->next(H.feed->ctx, a, flags);
+}
+
+/* Take the next sample from the feed, faults applied: 0 at the end (or at
+ * an injected power cut). */
+static int take(void)
+{
+    if (H.fed >= H.cut_fault) {
+        H.off = 1;
+        return 0;
+    }
+    if (H.have_ahead) {
+        memcpy(H.cur, H.ahead, sizeof H.cur);
+        H.cur_flags = H.ahead_flags;
+        H.have_ahead = 0;
+    } else if (!feed_next(H.cur, &H.cur_flags)) {
+        return 0;
+    }
+    const double *next = NULL;
+    if (hal_faults_lookahead(&H.faults) && (H.have_ahead = feed_next(H.ahead, &H.ahead_flags)))
+        next = H.ahead;
+    size_t i = H.fed++;
+    hal_faults_apply(&H.faults, i, H.cur, next, &H.cur_flags);
+    H.copies = hal_faults_copies(&H.faults, i);
+    H.cur_index = i;
+    H.cur_first = 1;
+    return 1;
+}
+
+/* Realtime: wait until the sample is due (less the slack) on the clock. */
+static void pace(void)
+{
+    double due = (double)H.pos / H.feed->rate_hz, ahead = due - (pace_clock() - H.start_s);
+    if (ahead > HAL_HOST_SLACK_S) {
+        pace_sleep(ahead);
+        H.pacing.sleeps++;
+        H.pacing.slept_s += ahead;
+        ahead = due - (pace_clock() - H.start_s);
+    }
+    if (ahead > H.pacing.ahead_max_s) H.pacing.ahead_max_s = ahead;
+    if (-ahead > H.pacing.late_max_s) H.pacing.late_max_s = -ahead;
+    H.pacing.samples++;
 }
 
 int hal_sample_read(hal_sample_t *s)
 {
     if (H.pos >= H.cut_at) H.off = 1;
     if (!H.feed || H.ended || H.off) return 0;
-    if (H.opt.realtime) {
-        /* Sleep only when more than a millisecond ahead: nanosleep's own
-         * latency is tens of microseconds, longer than a 10 kHz tick. */
-        double due = (double)H.pos / H.feed->rate_hz, ahead = due - seconds_since(&H.start);
-        if (ahead > 1e-3) {
-            struct timespec ts = {(time_t)ahead, (long)((ahead - (double)(time_t)ahead) * 1e9)};
-            nanosleep(&ts, NULL);
+    while (H.copies == 0) {
+        if (!take()) {
+            if (!H.off) H.ended = 1;
+            return 0;
         }
     }
-    double a[3] = {0, 0, 0};
-    uint32_t flags = HAL_SAMPLE_OK;
-    if (!H.feed->next(H.feed->ctx, a, &flags)) {
-        H.ended = 1;
-        return 0;
-    }
-    for (int k = 0; k < 3; k++) s->accel_g[k] = (cs_real)a[k];
-    s->flags = flags | (H.pos == H.contact_at ? HAL_SAMPLE_CONTACT : 0);
+    if (H.opt.realtime) pace();
+    H.copies--;
+    for (int k = 0; k < 3; k++) s->accel_g[k] = (cs_real)H.cur[k];
+    s->flags = H.cur_flags | (H.cur_first && H.cur_index == H.contact_at ? HAL_SAMPLE_CONTACT : 0);
+    s->tick = (uint32_t)H.cur_index;
+    H.cur_first = 0;
     H.pos++;
     return 1;
 }

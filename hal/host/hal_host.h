@@ -19,6 +19,18 @@
  * takes no text: the logger has stopped, and what it left in the store is
  * what a restart finds (hal_host_reopen).
  *
+ * Tick counter (hal.h): a sample's tick is its index in the feed, the
+ * converter's sampling period; the injected faults (hal_fault.h: lost,
+ * repeated, missing samples, a stuck or clipped sensor, offsets, spikes,
+ * bit flips, jitter, a power cut) are applied between the feed and the core.
+ *
+ * Pacing (realtime): sample i is handed out no earlier than i / rate after
+ * open, less a millisecond of slack (the port sleeps only when it is more
+ * than that ahead: a sleep's own latency is longer than a 10 kHz tick). The
+ * clock and the sleep are the port's (CLOCK_MONOTONIC, nanosleep) unless
+ * the options give others (a test's simulated clock); hal_host_pacing()
+ * reports the schedule kept.
+ *
  * This port knows nothing of file formats: host_sim/ builds the feed.
  * A host process has one HAL, as a logger has one board: the port's state is
  * file-scope in hal_host.c (the firmware core above it keeps none).
@@ -29,6 +41,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include "hal.h"
+#include "hal_fault.h"
 
 #define HAL_HOST_STORE (64u * 1024u)  /* bytes of event store */
 #define HAL_HOST_ERASE 1024u          /* its erase unit (the bench board's) */
@@ -71,7 +84,23 @@ typedef struct {
     double v0_ms;            /* impact speed handed to the core; 0 = unknown */
     double range_g;          /* channel full scale; 0 = HAL_HOST_RANGE_G */
     int realtime;            /* pace samples at the feed's rate */
+    const hal_host_fault_t *faults;   /* faults to inject (hal_fault.h), n_faults of them */
+    int n_faults;
+    double (*clock_s)(void *ctx);          /* pacing clock, s (NULL: CLOCK_MONOTONIC) */
+    void (*sleep_s)(void *ctx, double s);  /* pacing sleep (NULL: nanosleep) */
+    void *clock_ctx;
 } hal_host_opts_t;
+
+#define HAL_HOST_SLACK_S 1e-3    /* pacing: sleep only when this far ahead */
+
+/* The schedule realtime pacing kept since open: samples handed out, sleeps
+ * taken and their total, and the latest a sample came after its due time
+ * i / rate (s; what the port could not keep up with). */
+typedef struct {
+    size_t samples, sleeps;
+    double slept_s, late_max_s, ahead_max_s;
+} hal_host_pacing_t;
+void hal_host_pacing(hal_host_pacing_t *p);
 
 /* Bind the feed (kept by the caller until hal_host_close); power on, erase
  * the store and the console. Returns 0, or -1 when the feed has no
@@ -85,6 +114,9 @@ void hal_host_close(void);
 
 /* Samples handed out so far. */
 size_t hal_host_position(void);
+
+/* The stated full scale after the faults (clip sets it), g. */
+double hal_host_range_g(void);
 
 /* What the core wrote through hal_out_write (NUL-terminated; the oldest text
  * is kept, and *dropped counts bytes that did not fit). */

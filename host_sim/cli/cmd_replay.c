@@ -1,7 +1,9 @@
 /* cmd_replay.c - `crashsim replay FILE [--json] [--mass KG] [--v0 KMH] [--realtime]
- * [--model FILE]`: the firmware logger core run over a recording through the
- * host HAL; --model gives the logger a vehicle model to predict with
- * (firmware/predict.h; the report's `predictions`). */
+ * [--model FILE] [--inject FAULT]...`: the firmware logger core run over a
+ * recording through the host HAL; --model gives the logger a vehicle model to
+ * predict with (firmware/predict.h; the report's `predictions`); --inject has
+ * the host HAL deliver the recording as a faulty channel would
+ * (hal/host/hal_fault.h). Exit 3 when every sample was faulty. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -14,8 +16,23 @@
 
 static int usage(void)
 {
-    fprintf(stderr, "usage: crashsim replay FILE [--json] [--mass KG] [--v0 KMH] [--realtime] [--model FILE] [--vs-standard]\n"
-                    "  FILE: CSV (time_s,accel_g[,ay_g,az_g]), NHTSA .EV5/.NNN, ISO-MME folder or .mme\n");
+    fprintf(stderr,
+            "usage: crashsim replay FILE [--json] [--mass KG] [--v0 KMH] [--realtime] [--model FILE] [--vs-standard]\n"
+            "                        [--inject KIND[=VALUE][@T]]...\n"
+            "  FILE: CSV (time_s,accel_g[,ay_g,az_g]), NHTSA .EV5/.NNN, ISO-MME folder or .mme\n"
+            "  --inject: the host HAL delivers the record as a faulty channel would, from time T (s, on the\n"
+            "    record's axis; default its first sample); repeatable. KIND, VALUE (default):\n"
+            "      dropout=N (100)   N samples lost, the tick counter jumps over them\n"
+            "      missing=N (100)   N samples flagged MISSING, no value\n"
+            "      repeat=N (1)      one sample handed out N more times\n"
+            "      stuck=N (to end)  x keeps its value for N samples\n"
+            "      clip=G (40)       full scale G g: every axis clipped at +-G\n"
+            "      offset=G (5)      G g added to x\n"
+            "      spike=G (-1999)   one sample of x reads G g\n"
+            "      bitflip=P (0.001) x through a 16-bit converter, a random bit flipped with probability P\n"
+            "      jitter=US (10)    sampling instants up to US microseconds early or late\n"
+            "      power-cut         the power fails at T: the record as a restart reads it\n"
+            "  exit: 0 report written, 1 error, 2 usage, 3 every sample was faulty (no usable data)\n");
     return 2;
 }
 
@@ -25,8 +42,10 @@ static void set_model(logger_cfg_t *cfg, void *ctx) { cfg->model = ctx; }
 int cmd_replay(int argc, char **argv)
 {
     const char *path = NULL, *model_path = NULL;
-    int json = 0, realtime = 0, vs = 0;
+    int json = 0, realtime = 0, vs = 0, n_faults = 0;
     double mass = -1, v0 = -1;
+    hal_host_fault_t faults[HAL_HOST_FAULTS];
+    char err[512];
     for (int i = 0; i < argc; i++) {
         if (!strcmp(argv[i], "--json")) json = 1;
         else if (!strcmp(argv[i], "--realtime")) realtime = 1;
@@ -34,6 +53,18 @@ int cmd_replay(int argc, char **argv)
         else if (!strcmp(argv[i], "--model")) {
             if (i + 1 >= argc) { fprintf(stderr, "crashsim replay: --model needs a model file\n"); return 2; }
             model_path = argv[++i];
+        }
+        else if (!strcmp(argv[i], "--inject")) {
+            if (i + 1 >= argc) { fprintf(stderr, "crashsim replay: --inject needs KIND[=VALUE][@T]\n"); return 2; }
+            if (n_faults == HAL_HOST_FAULTS) {
+                fprintf(stderr, "crashsim replay: at most %d --inject\n", HAL_HOST_FAULTS);
+                return 2;
+            }
+            if (hal_host_fault_parse(argv[++i], &faults[n_faults], err, sizeof err)) {
+                fprintf(stderr, "crashsim replay: --inject: %s\n", err);
+                return 2;
+            }
+            n_faults++;
         }
         else if (!strcmp(argv[i], "--mass")) {
             if (cli_number("replay", "--mass", i + 1 < argc ? argv[++i] : NULL, 1, 1e6, &mass)) return 2;
@@ -55,7 +86,6 @@ int cmd_replay(int argc, char **argv)
     if (!path) return usage();
 
     record_t rec;
-    char err[512];
     static lpm_model_t model;
     if (model_path && predict_model_load(model_path, &model, err, sizeof err) != 0) {
         fprintf(stderr, "crashsim replay: %s\n", err);
@@ -74,6 +104,8 @@ int cmd_replay(int argc, char **argv)
     }
     replay_opts_t opt = {0};
     opt.realtime = realtime;
+    opt.faults = faults;
+    opt.n_faults = n_faults;
     if (model_path) { opt.customize = set_model; opt.ctx = &model; }
     static replay_result_t res;
     if (replay_run(&rec, &opt, &res, err, sizeof err) != 0) {
@@ -96,5 +128,5 @@ int cmd_replay(int argc, char **argv)
         if (*console) printf("\nLogger console (what the firmware wrote through hal_out_write)\n%s", console);
     }
     record_free(&rec);
-    return 0;
+    return res.report.all_faulty ? 3 : 0;
 }

@@ -27,7 +27,8 @@ int replay_run(const record_t *r, const replay_opts_t *o, replay_result_t *out, 
     static logger_t lg;   /* ~30 KB at the host's 50 kHz capacity: keep it off the stack */
     if (!o) o = &defaults;
     memset(out, 0, sizeof *out);
-    hal_host_opts_t ho = {r->v0_kmh > 0 ? r->v0_kmh / 3.6 : 0.0, o->range_g, o->realtime};
+    hal_host_opts_t ho = {.v0_ms = r->v0_kmh > 0 ? r->v0_kmh / 3.6 : 0.0, .range_g = o->range_g,
+                          .realtime = o->realtime, .faults = o->faults, .n_faults = o->n_faults};
     hal_host_arrays_t arr;
     hal_host_feed_t feed;
     replay_arrays(&arr, r, o->flags);
@@ -52,6 +53,7 @@ int replay_run(const record_t *r, const replay_opts_t *o, replay_result_t *out, 
     int state;
     do {
         state = logger_tick(&lg);
+        if (!hal_host_powered()) break;   /* an injected power cut: the logger stops with it */
         out->ticks++;
         if (lg.reports != seen) {
             if (seen++ == 0) {
@@ -65,14 +67,20 @@ int replay_run(const record_t *r, const replay_opts_t *o, replay_result_t *out, 
         }
     } while (state != LOGGER_DONE);
     out->events = seen;
-    out->samples = lg.n;
-    if (!seen) {
-        out->report.rate_hz = cfg.rate_hz;
-        out->report.axes = cfg.axes;
-        out->report.v0_kmh = cfg.v0_ms * (cs_real)3.6;
-        out->report.faults = lg.faults;
-        out->report.fault_kinds = lg.fault_kinds;
-        out->report.delay_s = lg.delay_s;
+    out->samples = logger_samples(&lg);
+    if (!hal_host_powered()) {
+        /* what a restart finds: the record in the event's slot, as it was cut */
+        out->power_cut = 1;
+        logger_report_t back;
+        uint32_t slot = lg.slots ? ((lg.seq ? lg.seq : 1u) - 1u) % lg.slots : 0;
+        if (lg.seq && lg.slots &&
+            logger_rec_decode(hal_host_store() + (size_t)slot * LOGGER_SLOT_BYTES, LOGGER_SLOT_BYTES, &back, NULL, 0) >= 0) {
+            out->report = back;
+            out->events = back.seq;   /* the event the record is of */
+        } else
+            logger_report_idle(&lg, &out->report);
+    } else if (!seen) {
+        logger_report_idle(&lg, &out->report);
     }
     out->meta.source = r->name;
     out->meta.t0_s = r->t0_s;

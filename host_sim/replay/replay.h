@@ -4,6 +4,8 @@
  * get exactly what the logger core reports for a record_t (the target bench
  * image is compared against it). Impact speed is r->v0_kmh (0 = unknown);
  * set r->v0_kmh / r->mass_kg before the call to override the file's header.
+ * Faults (replay_opts_t.faults) are injected by the host HAL between the
+ * record and the core, as a faulty channel would deliver them.
  */
 #ifndef REPLAY_H
 #define REPLAY_H
@@ -19,6 +21,8 @@ typedef struct {
     int realtime;            /* pace at the record's rate */
     double range_g;          /* channel full scale; 0 = the host HAL's default */
     const uint32_t *flags;   /* optional HAL_SAMPLE_* per sample (fault injection) */
+    const hal_host_fault_t *faults;   /* faults the host HAL injects (hal/host/hal_fault.h) */
+    int n_faults;
     void (*customize)(logger_cfg_t *cfg, void *ctx);  /* optional: adjust the config */
     void *ctx;
 } replay_opts_t;
@@ -30,6 +34,9 @@ typedef struct {
     uint32_t ticks;          /* logger ticks run (samples + report ticks) */
     int record_ok;           /* the first event's record decoded from the store
                               * and agrees with report (pulse included) */
+    int power_cut;           /* an injected power cut stopped the logger: report is
+                              * the record read back from the store (report.cut),
+                              * triggered = 0 when it held none */
     report_meta_t meta;      /* for report_json / report_text (points into r) */
 } replay_result_t;
 

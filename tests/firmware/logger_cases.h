@@ -103,7 +103,7 @@ typedef struct {
 
 static int run_trace_cfg(record_t *r, trace_t *tr, const uint32_t *flags, void (*tweak)(logger_cfg_t *))
 {
-    hal_host_opts_t ho = {r->v0_kmh / 3.6, 0, 0};
+    hal_host_opts_t ho = {.v0_ms = r->v0_kmh / 3.6};
     static hal_host_arrays_t arr;
     static hal_host_feed_t feed;
     replay_arrays(&arr, r, flags);
@@ -127,7 +127,7 @@ static int run_trace_cfg(record_t *r, trace_t *tr, const uint32_t *flags, void (
         if (s == LOGGER_REPORT) tr->report_ticks++;
         if (s != prev && tr->n < 16) {
             tr->state[tr->n] = s;
-            tr->at[tr->n++] = lg.n;
+            tr->at[tr->n++] = logger_samples(&lg);
         }
         prev = s;
         if (s == LOGGER_DONE) return 0;

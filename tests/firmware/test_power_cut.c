@@ -65,7 +65,7 @@ static int start(int reopen)
     static hal_host_feed_t feed;
     arr = (hal_host_arrays_t){N, FS, {ax, NULL, NULL}, NULL, 0, -PRE / FS, 1};   /* a contact switch at t = 0 */
     hal_host_feed_arrays(&feed, &arr);
-    hal_host_opts_t o = {V0_KMH / 3.6, 0, 0};
+    hal_host_opts_t o = {.v0_ms = V0_KMH / 3.6};
     if ((reopen ? hal_host_reopen(&feed, &o) : hal_host_open(&feed, &o)) != 0) return -1;
     hal_source_t src;
     logger_cfg_t cfg;

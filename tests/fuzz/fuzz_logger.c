@@ -12,10 +12,14 @@
  * scale and just beyond, denormals, -0), anything else (int16) x 0.05 g.
  *
  * Invariants, against a count made here from the stream alone: every tick
- * consumes one sample; the run ends (DONE) within a bounded number of ticks;
- * faults = samples with a MISSING/OVERLOAD flag or an active axis that is
- * NaN, inf or beyond the full scale, and fault_kinds the union of those
- * kinds; every report is finite (crush and rebound only when v0 is known,
+ * consumes one sample, which the logger processes or holds back
+ * (logger_samples + logger_pending); the run ends (DONE) within a bounded
+ * number of ticks with every sample processed; the samples with a MISSING
+ * or OVERLOAD flag, or an active axis NaN, inf or beyond the full scale, are
+ * exactly fault_count[] of those kinds, each counted in faults (which also
+ * counts the faults found from the signal: spikes, clipping, stuck axes),
+ * faults <= samples; every report is finite, its figures unreliable when
+ * its event counts a fault, (crush and rebound only when v0 is known,
  * else exactly 0 and crush_known = 0), its indices ordered, its first
  * contact the sample of a closing of the switch when that is its origin
  * (else the detected onset), and its stored event record decodes back to the
@@ -59,6 +63,8 @@ static void check_report(const logger_t *lg, const logger_report_t *r, const uin
 {
     FZ_CHECK(r->event_faults <= r->faults, "event faults %u > faults %u", r->event_faults, r->faults);
     FZ_CHECK(r->faults <= r->samples, "faults %u > samples %u", r->faults, r->samples);
+    FZ_CHECK(!r->event_faults || (r->unreliable & (LOGGER_UNREL_ASI | LOGGER_UNREL_DV)) == (LOGGER_UNREL_ASI | LOGGER_UNREL_DV),
+             "%u faults in the event, unreliable %#x", r->event_faults, r->unreliable);
     if (!r->triggered) return;
     /* the onset is at most one sample before the record (sample -1 = UINT32_MAX) */
     const uint32_t pre = r->trigger_index - r->onset_index;
@@ -153,7 +159,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (getenv("FZ_VERBOSE")) fprintf(stderr, "%zu samples at %g Hz, %d axes: init %d\n", n, rate, axes, init);
     if (init == 0) {
         const cs_real fs_range = lg.range_g;
-        uint32_t want_faults = 0, want_kinds = 0, reports = 0;
+        uint32_t want_faults = 0, want_kinds = 0, want_count[4] = {0, 0, 0, 0}, reports = 0;
         size_t ticks = 0, limit = n + 100000;
         int st;
         do {
@@ -169,11 +175,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 for (int a = 0; a < axes; a++) k |= value_fault(r.ch[a][before], fs_range);
                 want_faults += k != 0;
                 want_kinds |= k;
+                for (int j = 0; j < 4; j++) want_count[j] += k >> j & 1u;
             }
-            FZ_CHECK(lg.faults == want_faults && lg.fault_kinds == want_kinds,
-                     "faults %u kinds %#x, counted %u kinds %#x after %zu samples", lg.faults, lg.fault_kinds,
-                     want_faults, want_kinds, at);
-            FZ_CHECK(lg.n == at, "logger counts %u samples, the HAL gave %zu", lg.n, at);
+            FZ_CHECK(logger_samples(&lg) + logger_pending(&lg) == at, "logger has %u samples and %u waiting, the HAL gave %zu",
+                     logger_samples(&lg), logger_pending(&lg), at);
             if (lg.reports != reports) {
                 reports = lg.reports;
                 check_report(&lg, &lg.report, flags);
@@ -187,7 +192,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             }
         } while (st != LOGGER_DONE && ticks < limit);
         FZ_CHECK(st == LOGGER_DONE, "not done after %zu ticks for %zu samples", ticks, n);
-        FZ_CHECK(hal_host_position() == n, "consumed %zu of %zu", hal_host_position(), n);
+        FZ_CHECK(hal_host_position() == n && logger_samples(&lg) == n, "consumed %zu, processed %u of %zu",
+                 hal_host_position(), logger_samples(&lg), n);
+        for (int j = 0; j < 4; j++)
+            FZ_CHECK(lg.fault_count[j] == want_count[j], "%s: %u samples, counted %u", logger_fault_name(j),
+                     lg.fault_count[j], want_count[j]);
+        FZ_CHECK((lg.fault_kinds & want_kinds) == want_kinds && lg.faults >= want_faults && lg.faults <= n,
+                 "faults %u kinds %#x, counted %u kinds %#x in %zu samples", lg.faults, lg.fault_kinds, want_faults,
+                 want_kinds, n);
         size_t dropped;
         const char *con = hal_host_console(&dropped);
         FZ_CHECK(!strstr(con, "nan") && !strstr(con, "inf"), "console prints a non-number:\n%s", con);

@@ -64,7 +64,7 @@ int main(void)
     hal_host_feed_arrays(&feed, &r);
     hal_source_t none;
     CHECK(hal_source(&none) < 0, "no source before open");
-    hal_host_opts_t o = {15.0, 0, 0};
+    hal_host_opts_t o = {.v0_ms = 15.0};
     CHECK(hal_host_open(&feed, &o) == 0, "open");
     hal_source_t src;
     CHECK(hal_source(&src) == 0, "source");
@@ -98,7 +98,7 @@ int main(void)
     store_case();
 
     hal_host_arrays_t one = {500, 1e4, {x, NULL, NULL}, NULL, 0, 0, 0};   /* 50 ms */
-    hal_host_opts_t rt = {0, 0, 1};
+    hal_host_opts_t rt = {.realtime = 1};
     hal_host_feed_arrays(&feed, &one);
     CHECK(hal_host_open(&feed, &rt) == 0, "open realtime");
     double t0 = now();

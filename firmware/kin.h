@@ -199,6 +199,17 @@ void kin_contact(kin_t *k, uint32_t at, cs_real lag_s);
  * when that lies beyond learn_g (an offset the level could never learn). */
 void kin_seed(kin_t *k, cs_real level);
 
+/* Armed, could one of the next two samples fire the trigger (a track's run
+ * beyond the trigger level that near trigger_n)? A caller that processes
+ * two samples in a tick does so only when not, so that the trigger's work
+ * is the only extra in its tick. With trigger_n 1 or 2 any pair could: 0
+ * (the caller's budget then carries it). */
+static inline int kin_trigger_near(const kin_t *k)
+{
+    const uint32_t n = k->cfg.trigger_n;
+    return k->state == KIN_ARMED && n > 2u && (k->tr[0].above + 2u >= n || k->tr[1].above + 2u >= n);
+}
+
 /* m samples that will never come (a gap the logger could not fill): the
  * sample count, and so every later index and time, moves on by m. */
 static inline void kin_skip(kin_t *k, uint32_t m) { k->n += m; }

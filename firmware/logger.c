@@ -556,14 +556,14 @@ static void report_tick(logger_t *lg)
     }
 }
 
-void lg_process(logger_t *lg, const cs_real x[CS_AXES], uint32_t flags)
+__attribute__((flatten)) void lg_process(logger_t *lg, const cs_real x[CS_AXES], uint32_t flags)
 {
     /* contact: the origin for the kinematics, if the event has not begun
      * (this sample is kin's next; the filter delays it by delay_s) */
     if ((flags & HAL_SAMPLE_CONTACT) && lg->cfg.contact && lg->state == LOGGER_ARMED)
         kin_contact(&lg->kin, lg->kin.n + lg->contact_delay_n, lg->contact_lag_s);
     cs_real f[CS_AXES];
-    lg->pred.hold = lg->in.processed > 0;   /* a second sample this tick: the forecast waits */
+    lg->pred.hold = 1;   /* the input stage's own work takes the forecast's share of this tick */
     if (lg->cfg.axes == CS_AXES)
         take_sample(lg, x, CS_AXES, f);
     else

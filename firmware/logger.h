@@ -90,9 +90,11 @@
  * samples per tick, the samples that arrive meanwhile waiting in a queue of
  * LOGGER_QUEUE (the longest fill, LOGGER_FILL_MAX, empties it in time); a
  * gap longer than that is filled up to LOGGER_FILL_MAX and the rest skipped
- * (the time base still counts it). While two samples are processed in a
- * tick a forecast (predict.h) pauses, and the tick still does at most one
- * store operation (a REPORT step waits for the next tick).
+ * (the time base still counts it). A tick of two never holds the trigger
+ * (kin_trigger_near: one sample a tick while it is near) and ends at a
+ * change of state; in a tick of the input stage a forecast (predict.h)
+ * does not advance (the stage's work takes its share); and every tick still
+ * does at most one store operation (a REPORT step waits for the next).
  *
  * Bounded work: each tick does one sample through the chain (O(1) in every
  * module) plus at most one record or REPORT step: the closing tick only
@@ -375,9 +377,10 @@ typedef struct {
     uint8_t priming;             /* the first block waits: its zero levels decide the seeds */
     uint8_t live;                /* axes with a sensor's noise (moved in two blocks at rest) */
     uint8_t moved;               /* axes that moved in the last block at rest */
-    uint8_t block_bad;           /* an unusable sample in this block: no stuck verdict */
+    uint8_t block_bad;           /* an unusable sample or a spike in this block: no live or stuck verdict */
     uint32_t block_faulty;       /* samples of this block counted faulty already */
     uint8_t processed;           /* samples processed in this tick */
+    uint8_t two;                 /* this tick processes two (the forecast holds) */
     uint8_t event_ran;           /* an event step ran in this tick (its store operation) */
     uint8_t off_y_z;             /* a y or z offset in this event (the ASI keeps it) */
     lin_run_t runs[LOGGER_FAULT_RUNS];

@@ -15,6 +15,7 @@
 #define RAILS ((cs_real)(1.0 / 512.0))  /* the rails: this close to range_g */
 #define FLOOR_G ((cs_real)1.0)          /* a never-live axis is stuck only beyond this */
 #define OFFSET_MAX_G ((cs_real)100.0)   /* an x offset up to this is taken off the ASI window */
+#define LIN_PLAIN 0x8000u               /* entry flag: judged plain on the common path */
 
 static const char *const fault_names[LOGGER_FK_KINDS] = {
     "missing", "overload", "nonfinite", "range", "gap", "repeat", "spike", "bitflip", "clip", "stuck", "offset"
@@ -57,8 +58,7 @@ static void add_event(logger_t *lg, uint32_t kinds, uint32_t n, uint32_t fresh)
 {
     if (kinds & ~NOT_SAMPLES) lg->event_faults += fresh;
     lg->event_fault_kinds |= kinds;
-    for (int k = 0; k < LOGGER_FK_KINDS; k++)
-        if (kinds >> k & 1u) lg->event_fault_count[k] += n;
+    for (uint32_t b = kinds; b; b &= b - 1u) lg->event_fault_count[__builtin_ctz(b)] += n;
 }
 
 /* Before the trigger: a run of faulty samples kept (merged with the latest
@@ -90,8 +90,7 @@ static void count_new(logger_t *lg, uint32_t kinds, uint32_t first, uint32_t n, 
         lg->in.block_faulty += fresh;
     }
     lg->fault_kinds |= kinds;
-    for (int k = 0; k < LOGGER_FK_KINDS; k++)
-        if (kinds >> k & 1u) lg->fault_count[k] += n;
+    for (uint32_t b = kinds; b; b &= b - 1u) lg->fault_count[__builtin_ctz(b)] += n;
     if (in_event(lg)) add_event(lg, kinds, n, fresh);
     else if (lg->state == LOGGER_ARMED && (kinds & ~NOT_SAMPLES) && fresh)
         keep_run(&lg->in, first + (n - fresh), fresh, kinds);   /* (a block's: its last `fresh` samples) */
@@ -304,7 +303,7 @@ static int process_head(logger_t *lg, int force)
         m += cs_fabs(x[i]);
     }
     uint32_t kinds = e->kinds;
-    if (!(m + t * in->w <= in->rails) && t > in->slew) {
+    if (!(e->flags & LIN_PLAIN) && !(m + t * in->w <= in->rails) && t > in->slew) {
         if (!nx && wait) return 0;
         cs_real r = 0;
         for (int i = 0; nx && !nx->run && i < axes; i++) r += cs_fabs(nx->a[i] - in->held[i]);
@@ -314,31 +313,41 @@ static int process_head(logger_t *lg, int force)
             for (int i = 0; i < axes; i++) {
                 cs_real mid = (in->held[i] + nx->a[i]) * (cs_real)0.5, d = x[i] - mid;
                 if (cs_fabs(d) > cs_fabs(dev)) dev = d;
+                /* its excursion is no activity of the signal: out of the
+                 * block's change (the slew limit would follow it) */
+                cs_real v = LIN_V(lg, i) - (cs_fabs(x[i] - in->held[i]) + cs_fabs(nx->a[i] - x[i]));
+                LIN_V(lg, i) = v > 0 ? v : 0;
                 x[i] = mid;
             }
             kinds |= LOGGER_FAULT_SPIKE | (one_bit(in, dev) ? LOGGER_FAULT_BITFLIP : 0u);
+            in->block_bad = 1;   /* its change is no sensor's noise: no verdict on this block */
         } else if (t + t > in->slew) {
             in->slew = t + t;   /* the signal moves this much: the limit follows at once */
             in->w = in->rails / in->slew;
         }
     }
-    uint32_t flags = e->flags;
+    uint32_t flags = e->flags & HAL_SAMPLE_CONTACT;
     pop(in);
     through(lg, x, kinds, flags);
     return 1;
 }
 
-/* Up to two samples this tick: one, and a second while the queue is behind
- * (it keeps the latest sample back for the next one's judgement). */
+/* One sample this tick, two while the queue is behind (it keeps the latest
+ * sample back for the next one's judgement), unless the trigger is near
+ * (kin_trigger_near): a tick of two never holds the trigger's work, and a
+ * state's change ends the tick's samples. */
 static void drain(logger_t *lg)
 {
     lin_t *in = &lg->in;
     const uint32_t keep = lg->ended ? 0u : 1u;
-    while (!in->priming && in->processed < 2u && in->count && in->queued > keep) {
-        if (in->processed && in->queued <= keep + 1u) break;
+    const int st = lg->state;
+    in->two = in->queued > keep + 1u && !(st == LOGGER_ARMED && kin_trigger_near(&lg->kin));
+    while (!in->priming && in->processed < 1u + in->two && in->count && in->queued > keep) {
         if (!process_head(lg, 0)) break;
         in->processed++;
+        if (lg->state != st) break;
     }
+    in->two = 0;
 }
 
 /* Back to the common path when one plain sample waits, judged as that path
@@ -349,7 +358,7 @@ static void settle(logger_t *lg)
     lg->in_hot[LIN_W] = __builtin_inff();
     if (in->priming || lg->ended || in->count != 1u) return;
     const lin_entry_t *e = entry(lg, 0);
-    if (e->run || e->kinds || e->flags || in->tick != lg->kin.n) return;
+    if (e->run || e->kinds || (e->flags & HAL_SAMPLE_CONTACT) || in->tick != lg->kin.n) return;
     cs_real t = 0, m = 0;
     for (int i = 0; i < lg->cfg.axes; i++) {
         t += cs_fabs(e->a[i] - in->held[i]);
@@ -361,24 +370,26 @@ static void settle(logger_t *lg)
     lg->in_hot[LIN_W] = in->w;
 }
 
-/* The waiting sample of the common path through the chain (it is plain). */
-static void release(logger_t *lg)
+/* The waiting sample of the common path into the queue, its first entry
+ * (it was judged plain when it came). */
+static void requeue(logger_t *lg)
 {
     lin_t *in = &lg->in;
-    cs_real x[CS_AXES] = {0, 0, 0};
-    for (int i = 0; i < lg->cfg.axes; i++) x[i] = LIN_P(lg, i);
+    lin_entry_t *e = entry(lg, 0);
+    for (int i = 0; i < CS_AXES; i++) e->a[i] = i < lg->cfg.axes ? LIN_P(lg, i) : 0;
+    e->run = e->skip = 0;
+    e->kinds = 0;
+    e->flags = LIN_PLAIN;
+    in->count = in->queued = 1;
     in->fast = 0;
     in->tick = lg->kin.n;   /* its tick (the common path keeps them in step) */
-    lg_process(lg, x, 0);
-    for (int i = 0; i < CS_AXES; i++) in->held[i] = x[i];
-    in->processed = 1;
 }
 
 void lin_tick(logger_t *lg, const hal_sample_t *s)
 {
     lin_t *in = &lg->in;
     in->processed = in->event_ran = 0;
-    if (in->fast) release(lg);
+    if (in->fast) requeue(lg);
     arrive(lg, s);
     drain(lg);
     settle(lg);
@@ -388,10 +399,7 @@ int lin_flush(logger_t *lg)
 {
     lin_t *in = &lg->in;
     in->processed = in->event_ran = 0;
-    if (in->fast) {
-        release(lg);
-        return 1;
-    }
+    if (in->fast) requeue(lg);
     if (in->priming) prime(lg);
     if (!in->count) return 0;
     drain(lg);
@@ -417,7 +425,7 @@ void lin_block(logger_t *lg)
      * at rest (armed, x quiet at the block's end) has a sensor's noise, which
      * never stands still for a block; a generator's constant does, and a
      * pulse's first rise is one block at most */
-    if (lg->state == LOGGER_ARMED && in->live != all) {
+    if (lg->state == LOGGER_ARMED && in->live != all && !in->block_bad) {
         const int rest = cs_fabs(lg->kin.a_prev - lg->kin.base) <= lg->kin.cfg.onset_g;
         in->live |= (uint8_t)(rest ? moved & in->moved : 0u);
         in->moved = (uint8_t)(rest ? moved : 0u);

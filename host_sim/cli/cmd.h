@@ -15,10 +15,12 @@ enum {
     CS_EXIT_INPUT = 1,   /* bad input or the work failed: nothing on stdout, no file written
                           * (batch: at least one record failed, its row says why) */
     CS_EXIT_USAGE = 2,   /* bad command line (what is wrong and the usage line on stderr) */
-    CS_EXIT_OUTPUT = 3   /* an output could not be written (its path and the reason on stderr);
+    CS_EXIT_OUTPUT = 3,  /* an output could not be written (its path and the reason on stderr);
                           * a file is either whole or absent, never half-written */
+    CS_EXIT_NO_DATA = 4  /* replay: the report is written, but every sample was faulty (no usable data) */
 };
-#define CS_EXIT_TEXT "0 done, 1 bad input or failure, 2 usage, 3 an output could not be written"
+#define CS_EXIT_TEXT "0 done, 1 bad input or failure, 2 usage, 3 an output could not be written, " \
+                     "4 every sample faulty (replay)"
 
 int cmd_replay(int argc, char **argv);
 int cmd_filter(int argc, char **argv);

@@ -1,7 +1,9 @@
-/* cmd_replay.c - `crashsim replay FILE [--json] [--mass KG] [--v0 KMH] [--realtime]
- * [--model FILE]`: the firmware logger core run over a recording through the
- * host HAL; --model gives the logger a vehicle model to predict with
- * (firmware/predict.h; the report's `predictions`). */
+/* cmd_replay.c - `crashsim replay FILE [--json] [--realtime] [--model FILE]
+ * [--inject FAULT]... [record options]`: the firmware logger core run over a
+ * recording through the host HAL; --model gives the logger a vehicle model to
+ * predict with (firmware/predict.h; the report's `predictions`); --inject has
+ * the host HAL deliver the recording as a faulty channel would
+ * (hal/host/hal_fault.h). Exit CS_EXIT_NO_DATA when every sample was faulty. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -24,24 +26,43 @@ int cmd_replay(int argc, char **argv)
     const char *path = NULL, *model_path = NULL, *report = NULL;
     int json = 0, realtime = 0, vs = 0;
     rec_opts_t ro = {0};
+    cli_list_t inject = {0};
     const cli_opt_t opts[] = {
         CLI_FLAG("--json", &json, "the report as one JSON line (keys in hal/report.h) instead of text"),
         CLI_FLAG("--realtime", &realtime, "pace the samples at the recording's rate"),
         CLI_PATH("--model", NULL, "FILE", &model_path, "none",
                  "a vehicle model file the logger predicts crush, its time and ASI with"),
         CLI_FLAG("--vs-standard", &vs, "the logger's figures beside the offline standard's"),
+        CLI_LIST("--inject", "KIND[=VALUE][@T]", &inject,
+                 "the host HAL delivers the record as a faulty channel would, from time T (s; default the first "
+                 "sample); repeatable. KIND (default VALUE): dropout=N (100) samples lost, the tick counter jumps; "
+                 "missing=N (100) flagged missing; repeat=N (1) one sample N more times; stuck=N (to the end); "
+                 "clip=G (40) full scale +-G g; offset=G (5) g added; spike=G (-1999) one sample; bitflip=P (0.001) "
+                 "a 16-bit converter's bit flipped with probability P; jitter=US (10) sampling instants early or "
+                 "late; power-cut: the record as a restart reads it"),
         CLI_REPORT(&report),
         CLI_END};
     const cli_opt_t rec_opts[] = {CLI_RECORD_OPTS(&ro), CLI_END};
     const cli_cmd_t cmd = {"replay", "FILE [options]",
                            "Run the firmware logger core over a recording through the host HAL.", opts, 1, 1, &path,
-                           "FILE: CSV, NHTSA .EV5/.NNN, ISO-MME folder or .mme; " CLI_RECORD_MORE,
+                           "FILE: CSV, NHTSA .EV5/.NNN, ISO-MME folder or .mme. Exit 4 when every sample was faulty. "
+                           CLI_RECORD_MORE,
                            rec_opts};
     int rc = cli_parse(&cmd, argc, argv);
     if (rc != CLI_RUN) return rc;
 
     record_t rec;
     char err[1024];
+    hal_host_fault_t faults[HAL_HOST_FAULTS];
+    if (inject.n > HAL_HOST_FAULTS) {
+        fprintf(stderr, "crashsim replay: at most %d --inject\n", HAL_HOST_FAULTS);
+        return CS_EXIT_USAGE;
+    }
+    for (int k = 0; k < inject.n; k++)
+        if (hal_host_fault_parse(inject.v[k], &faults[k], err, sizeof err)) {
+            fprintf(stderr, "crashsim replay: --inject: %s\n", err);
+            return CS_EXIT_USAGE;
+        }
     if (report && out_dir_ready(report, err, sizeof err)) return cli_fail("replay", CS_EXIT_OUTPUT, err);
     static lpm_model_t model;
     if (model_path && predict_model_load(model_path, &model, err, sizeof err) != 0) {
@@ -55,6 +76,8 @@ int cmd_replay(int argc, char **argv)
     }
     replay_opts_t opt = {0};
     opt.realtime = realtime;
+    opt.faults = faults;
+    opt.n_faults = inject.n;
     if (model_path) { opt.customize = set_model; opt.ctx = &model; }
     static replay_result_t res;
     if (replay_run(&rec, &opt, &res, err, sizeof err) != 0) {
@@ -91,5 +114,5 @@ int cmd_replay(int argc, char **argv)
         printf("\nTest set-up (the record's header; options override)\n  %s\n", record_setup_text(&rec, setup, sizeof setup));
     }
     record_free(&rec);
-    return 0;
+    return res.report.all_faulty ? CS_EXIT_NO_DATA : CS_EXIT_OK;
 }

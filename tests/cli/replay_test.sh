@@ -103,4 +103,14 @@ bad "no header" "$tmp/bad3.csv" 1 "missing header"
 $CS replay "$tmp/missing.csv" >"$tmp/bo" 2>"$tmp/be"; rc=$?
 [ $rc -ne 0 ] && [ ! -s "$tmp/bo" ] && grep -q "$tmp/missing.csv" "$tmp/be" && pass || flunk "missing file"
 
+# --inject from the command line: the faults the host HAL injects are the
+# report's (counted, and in the JSON); every sample missing is exit 4 with
+# the report written ("No impact detected" would be a lie: all_faulty)
+$CS replay $EV5 --json --inject spike=-1999@0.2 --inject clip=40 >"$tmp/f.json" 2>"$tmp/fe" && pass || flunk "replay --inject: $(cat "$tmp/fe")"
+grep -q '"all_faulty":false' "$tmp/f.json" && ! cmp -s "$tmp/f.json" "$tmp/out.json" && pass || flunk "--inject changed nothing"
+$CS replay $EV5 --json --inject missing=100000000 >"$tmp/m4.json" 2>/dev/null; rc=$?
+[ $rc -eq 4 ] && grep -q '"all_faulty":true' "$tmp/m4.json" && pass || flunk "every sample missing: exit $rc, $(head -c 200 "$tmp/m4.json")"
+expect_status 2 $CS replay $EV5 --inject warp=3
+expect_status 2 $CS replay $EV5 --inject
+
 done_checks replay_test

@@ -132,8 +132,11 @@ grep -qiE '\b(inf|nan)\b' "$tmp/j" && flunk "inf or nan in JSON" || pass
 for n in $(sed -n 's/.*CS_EXIT_[A-Z]* = \([0-9]\).*/\1/p' host_sim/cli/cmd.h); do
     awk '/^\.SH EXIT STATUS/{on=1; next} /^\.SH/{on=0} on' "$page" | grep -q "^\.B $n$" && pass || flunk "man page: exit status $n"
 done
-grep -q "0 done, 1 bad input or failure, 2 usage, 3 an output could not be written" README.md && pass \
-    || flunk "README does not list the exit statuses"
+# CS_EXIT_TEXT (cmd.h, its continuation lines joined) in the README's text (its lines joined)
+want=$(sed -n '/#define CS_EXIT_TEXT/,/[^\\]$/p' host_sim/cli/cmd.h | sed 's/.*CS_EXIT_TEXT//; s/\\$//' | tr -d '\n' \
+    | sed 's/" *"//g; s/^ *"//; s/" *$//')
+[ -n "$want" ] && tr '\n' ' ' <README.md | tr -s ' ' | grep -qF -- "$want" && pass \
+    || flunk "README does not list the exit statuses ($want)"
 
 # the man page renders, without groff warnings
 MANWIDTH=80 man -l "$page" >"$tmp/man.txt" 2>"$tmp/man.err" && [ ! -s "$tmp/man.err" ] && grep -q "EXIT STATUS" "$tmp/man.txt" \

@@ -2,7 +2,7 @@
 # validate_test - the model checked against what it did not see, and the
 # records outside the models' world, end to end.
 #  - NHTSA 10146 (tests/data/nhtsa-10146-loads): the barrier's total Fx as
-#    summed by make.sh has the issue's raw figure (731 kN at 35.6 ms, read
+#    summed by make.sh has an independent sum's raw figure (731 kN at 35.6 ms, read
 #    here with awk); front_load_path fitted to the crossmembers and the
 #    engine (95), the barrier withheld, predicts the barrier's CFC 60 peak
 #    within 10 ms and 15% of the measured; the base pwlpm's comes 20 ms late
@@ -22,7 +22,7 @@ d=$(mktemp -d); trap 'rm -rf "$d"' EXIT
 jget() { python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))' "$1" "$2"; }
 within() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { exit !(a - b <= t && b - a <= t) }'; }
 
-# --- the data: the barrier's sum as the issue states it (raw) --------------
+# --- the data: the barrier's sum as an independent sum gives it (raw) --------------
 awk '$2 < m { m = $2; t = $1 } END { exit !(m < -730000 && m > -732000 && t > 0.0355 && t < 0.0357) }' \
     tests/data/nhtsa-10146-loads/v10146.900 && pass || flunk "v10146.900 raw peak is not -731 kN at 35.6 ms"
 
@@ -32,9 +32,9 @@ $CS fit --model front_load_path $EV5 --channel 93,94 --engine 95 --validate barr
 mp=$(jget "$d/f.json" 'd["validation"][0]["peak"]'); mt=$(jget "$d/f.json" 'd["validation"][0]["t_peak_s"]')
 pp=$(jget "$d/f.json" 'd["validation"][0]["predicted_peak"]'); pt=$(jget "$d/f.json" 'd["validation"][0]["predicted_t_peak_s"]')
 bt=$(jget "$d/f.json" 'd["validation"][0]["base"]["predicted_t_peak_s"]')
-# the measured CFC 60 peak: the issue's "about 660 kN at 34.6 ms"
+# the measured CFC 60 peak: an independent CFC 60 sum gives about 660 kN at 34.6 ms
 awk -v p="$mp" -v t="$mt" 'BEGIN { exit !(p < -640 && p > -700 && t > 0.0336 && t < 0.0356) }' && pass \
-    || flunk "measured barrier peak $mp kN at $mt s, the issue's about -660 kN at 34.6 ms"
+    || flunk "measured barrier peak $mp kN at $mt s, an independent sum's about -660 kN at 34.6 ms"
 within "$pt" "$mt" 0.010 && pass || flunk "predicted barrier peak at $pt s, measured $mt s: more than 10 ms apart"
 awk -v p="$pp" -v m="$mp" 'BEGIN { exit !(p / m > 0.85 && p / m < 1.15) }' && pass \
     || flunk "predicted barrier peak $pp kN, measured $mp kN: more than 15% apart"

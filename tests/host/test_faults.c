@@ -8,8 +8,7 @@
  * (same core, same samples: any difference is the fault's); tolerances are
  * argued case by case.
  *
- * Before the fault handling of the input stage these cases read (issue
- * figures): stuck from 30 ms ASI -74 %, delta-V -88 %, no fault counted;
+ * Before the fault handling of the input stage these cases read: stuck from 30 ms ASI -74 %, delta-V -88 %, no fault counted;
  * clip at +-40 g ASI -19 %, none; +5 g offset: triggered on the first
  * sample, delta-V 2.6 km/h; in-range bit flips ASI +12.5 %; a -1999 g sample
  * in quiet data a crash of 7 km/h; 100 samples lost delta-V -7.6 %; missing

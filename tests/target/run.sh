@@ -12,6 +12,6 @@ while :; do
     case "${1:-}" in --paced|--text|--fault) args="$args $1"; shift ;; *) break ;; esac
 done
 exec timeout "${TIMEOUT:-120}" qemu-system-arm -M mps2-an386 -cpu cortex-m4 -display none \
-    -serial null -monitor none -icount shift=0 \
+    -serial null -monitor none -icount "${ICOUNT:-shift=0}" \
     -semihosting-config enable=on,target=native \
     -kernel "${FIRMWARE:-build/target/firmware.elf}" -append "firmware $args $tape" "$@" </dev/null

@@ -183,11 +183,18 @@ cmp -s "$W/text.t" "$W/text.f" && pass || { flunk "text report differs from cras
 sh tests/target/run.sh "$W/nhtsa.tape" --fault >/dev/null 2>"$W/fault.err"; rc=$?
 [ $rc -eq 131 ] && grep -q "fault exception 0x00000003" "$W/fault.err" && pass ||
     flunk "undefined instruction: exit $rc, want 131 (HardFault through semihosting): $(cat "$W/fault.err")"
+# The paced run waits for the board's timer: with QEMU sleeping while the
+# core idles it cannot end before its 0.35 s of samples (a slower machine
+# only makes it later), so a 0.1 s timeout always strikes.
 TIMEOUT=0.1 sh tests/target/run.sh "$W/nhtsa.tape" --paced >/dev/null 2>&1; rc=$?
 [ $rc -eq 124 ] && pass || flunk "paced run cut by a 0.1 s timeout: exit $rc, want 124 (0.35 s of samples)"
-TIMEOUT=20 sh tests/target/run.sh "$W/nhtsa.tape" --paced >"$W/paced.t" 2>"$W/paced.err"; rc=$?
-[ $rc -eq 0 ] && cmp -s "$W/paced.t" "$W/nhtsa.f" && grep -q "overruns 0 " "$W/paced.err" && pass ||
-    flunk "paced 10 kHz run: exit $rc, $(tail -1 "$W/paced.err")"
+# What the paced run kept is checked from its log, not from the host's
+# clock: with sleep=off the idle time is skipped in virtual time, so the
+# schedule is the instruction count's alone and a loaded host cannot make a
+# tick late. One tick per sample (3500), none missed, the same report.
+ICOUNT=shift=0,sleep=off TIMEOUT=120 sh tests/target/run.sh "$W/nhtsa.tape" --paced >"$W/paced.t" 2>"$W/paced.err"; rc=$?
+[ $rc -eq 0 ] && cmp -s "$W/paced.t" "$W/nhtsa.f" && grep -q "^target: ticks 3500 .* overruns 0 " "$W/paced.err" && pass ||
+    flunk "paced 10 kHz run: exit $rc, $(grep '^target:' "$W/paced.err")"
 
 # bounded tick: 5 s of rest before the same pulse must not make any tick
 # longer (worst tick in timer counts, 40 instructions each, +-1 count)

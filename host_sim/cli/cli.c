@@ -65,13 +65,22 @@ int cli_parse_barrier(const char *cmd, const char *opt, const char *val, void *d
     return word(cmd, opt, val, barriers, 4, dst);
 }
 
+/* A reader's outcome rc on stderr: its error, or the record's warnings. */
+static int said(const char *cmd, int rc, const record_t *r, const char *err)
+{
+    if (rc < 0) fprintf(stderr, "crashsim %s: %s\n", cmd, err);
+    else if (rc > 0 && *r->warn) fprintf(stderr, "crashsim %s: warning: %s\n", cmd, r->warn);
+    return rc;
+}
+
 int cli_read(const char *cmd, record_t *r, const char *path, const rec_opts_t *o)
 {
     char err[1024];
-    if (record_read_opts(r, path, o, err, sizeof err) != 0) {
-        fprintf(stderr, "crashsim %s: %s\n", cmd, err);
-        return -1;
-    }
-    if (*r->warn) fprintf(stderr, "crashsim %s: warning: %s\n", cmd, r->warn);
-    return 0;
+    return said(cmd, record_read_opts(r, path, o, err, sizeof err) ? -1 : 1, r, err) < 0 ? -1 : 0;
+}
+
+int cli_stream(const char *cmd, rec_stream_t **s, record_t *r, const char *path, const rec_opts_t *o)
+{
+    char err[1024];
+    return said(cmd, record_stream_open(s, r, path, o, err, sizeof err), r, err);
 }

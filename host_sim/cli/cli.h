@@ -48,5 +48,8 @@ int cli_parse_barrier(const char *cmd, const char *opt, const char *val, void *d
 /* Read one record with o; its warnings go to stderr ("crashsim CMD: warning:
  * ..."), an error too. Returns 0, or -1 after printing the error. */
 int cli_read(const char *cmd, record_t *r, const char *path, const rec_opts_t *o);
+/* The same as a stream where the path streams (io/record.h): 1 with *s
+ * open, 0 when it does not (read it whole), -1 after printing the error. */
+int cli_stream(const char *cmd, rec_stream_t **s, record_t *r, const char *path, const rec_opts_t *o);
 
 #endif

@@ -24,7 +24,7 @@ static void set_model(logger_cfg_t *cfg, void *ctx) { cfg->model = ctx; }
 int cmd_replay(int argc, char **argv)
 {
     const char *path = NULL, *model_path = NULL, *report = NULL;
-    int json = 0, realtime = 0, vs = 0;
+    int json = 0, realtime = 0, vs = 0, whole = 0;
     rec_opts_t ro = {0};
     cli_list_t inject = {0};
     const cli_opt_t opts[] = {
@@ -32,7 +32,9 @@ int cmd_replay(int argc, char **argv)
         CLI_FLAG("--realtime", &realtime, "pace the samples at the recording's rate"),
         CLI_PATH("--model", NULL, "FILE", &model_path, "none",
                  "a vehicle model file the logger predicts crush, its time and ASI with"),
-        CLI_FLAG("--vs-standard", &vs, "the logger's figures beside the offline standard's"),
+        CLI_FLAG("--vs-standard", &vs, "the logger's figures beside the offline standard's (reads the whole record)"),
+        CLI_FLAG("--whole", &whole, "read the whole record into memory before the replay (--vs-standard and "
+                                    "--report do; otherwise a CSV file or an NHTSA curve streams in constant memory)"),
         CLI_LIST("--inject", "KIND[=VALUE][@T]", &inject,
                  "the host HAL delivers the record as a faulty channel would, from time T (s; default the first "
                  "sample); repeatable. KIND (default VALUE): dropout=N (100) samples lost, the tick counter jumps; "
@@ -68,7 +70,9 @@ int cmd_replay(int argc, char **argv)
     if (model_path && predict_model_load(model_path, &model, err, sizeof err) != 0) {
         return cli_fail("replay", CS_EXIT_INPUT, err);
     }
-    if (cli_read("replay", &rec, path, &ro) != 0) return CS_EXIT_INPUT;
+    rec_stream_t *stream = NULL;
+    int streamed = vs || report || whole ? 0 : cli_stream("replay", &stream, &rec, path, &ro);
+    if (streamed < 0 || (!streamed && cli_read("replay", &rec, path, &ro) != 0)) return CS_EXIT_INPUT;
     if (vs) {
         rc = vs_standard_cmd(&rec, json);
         record_free(&rec);
@@ -80,10 +84,12 @@ int cmd_replay(int argc, char **argv)
     opt.n_faults = inject.n;
     if (model_path) { opt.customize = set_model; opt.ctx = &model; }
     static replay_result_t res;
-    if (replay_run(&rec, &opt, &res, err, sizeof err) != 0) {
+    rc = stream ? replay_stream(&rec, stream, &opt, &res, err, sizeof err) : replay_run(&rec, &opt, &res, err, sizeof err);
+    record_stream_close(stream);
+    if (rc != 0) {   /* a bad row mid-stream too: the report is not written */
         fprintf(stderr, "crashsim replay: %s\n", err);
         record_free(&rec);
-        return 1;
+        return CS_EXIT_INPUT;
     }
     static char out[8192];
     int n = json ? report_json(out, sizeof out, &res.report, &res.meta)

@@ -187,13 +187,33 @@ static int refuse_failed(const rec_test_t *t, const rec_chan_t *c, int force, ch
                     chan_name(t, c, nm, sizeof nm), c->status);
 }
 
-/* Read channel i of t into r->ch[slot] (r's sampling set by the first). */
-static int take(record_t *r, rec_test_t *t, int i, int slot, int force, char *err, size_t errlen)
+/* What a stream holds: a cursor per axis (y and z NULL when x's rows carry
+ * them, or one axis), the samples to yield (to the valid time) and yielded. */
+struct rec_stream {
+    rec_cursor_t *cur[3];
+    size_t n, i;
+};
+
+/* Channel i's samples: read whole, or (st) a cursor on them in st->cur[slot]
+ * with the header's count and sampling in s. */
+static int samples_of(rec_test_t *t, int i, int slot, rec_stream_t *st, rec_samples_t *s, char *err, size_t errlen)
+{
+    if (!st) return t->samples(t, i, s, err, errlen);
+    if (t->cursor(t, i, REC_STREAM_MAX_SAMPLES, &st->cur[slot], err, errlen) != 0) return -1;
+    s->n = st->cur[slot]->n;
+    s->dt_s = st->cur[slot]->dt_s;
+    s->t0_s = st->cur[slot]->t0_s;
+    return 0;
+}
+
+/* Read channel i of t into r->ch[slot] (r's sampling set by the first), or
+ * open a cursor on it in st. */
+static int take(record_t *r, rec_test_t *t, int i, int slot, int force, rec_stream_t *st, char *err, size_t errlen)
 {
     rec_chan_t *c = &t->chan[i];
     char nm[160];
     rec_samples_t s = {0};
-    if (refuse_failed(t, c, force, err, errlen) || t->samples(t, i, &s, err, errlen) != 0) return -1;
+    if (refuse_failed(t, c, force, err, errlen) || samples_of(t, i, slot, st, &s, err, errlen) != 0) return -1;
     if (refuse_failed(t, c, force, err, errlen)) {   /* ISO-MME: the status is in the channel file */
         rec_samples_free(&s);
         return -1;
@@ -297,7 +317,7 @@ static unsigned given_of(const rec_opts_t *o)
            (o->other_kg > 0 ? REC_GIVEN_OTHER : 0);
 }
 
-static int read_one(record_t *r, rec_test_t *t, const rec_opts_t *o, char *err, size_t errlen)
+static int read_one(record_t *r, rec_test_t *t, const rec_opts_t *o, rec_stream_t *st, char *err, size_t errlen)
 {
     const char *sel = o->channel;
     int i = sel ? choose(t, sel, err, errlen) : t->preset >= 0 ? t->preset : default_channel(t, err, errlen);
@@ -314,7 +334,7 @@ static int read_one(record_t *r, rec_test_t *t, const rec_opts_t *o, char *err, 
                             "vehicle's (--force-channel takes it anyway)", nm, not_vehicle_x(c, why, sizeof why));
         rec_warn(r->warn, sizeof r->warn, "%s is %s, taken as the vehicle's x (forced)", nm, not_vehicle_x(c, why, sizeof why));
     }
-    if (take(r, t, i, REC_AX, o->force, err, errlen) != 0) return -1;
+    if (take(r, t, i, REC_AX, o->force, st, err, errlen) != 0) return -1;
     if (r->chan.quantity != REC_Q_ACCEL)   /* ISO-MME: the unit is in the channel file */
         return rec_fail(err, errlen, t->path, 0, "%s is in %s, not an acceleration", nm,
                         *r->chan.unit ? r->chan.unit : "an unknown unit");
@@ -322,7 +342,7 @@ static int read_one(record_t *r, rec_test_t *t, const rec_opts_t *o, char *err, 
     find_yz(t, i, &y, &z);
     r->axes = 1;
     if (y >= 0) {
-        if (take(r, t, y, REC_AY, 0, err, errlen) != 0 || take(r, t, z, REC_AZ, 0, err, errlen) != 0) return -1;
+        if (take(r, t, y, REC_AY, 0, st, err, errlen) != 0 || take(r, t, z, REC_AZ, 0, st, err, errlen) != 0) return -1;
         r->axes = 3;
     }
     fill_test(r, t, c);
@@ -335,7 +355,8 @@ static void check_known(record_t *r)
         rec_warn(r->warn, sizeof r->warn, "the header gives no mass for vehicle %d (give --mass)", r->chan.object);
 }
 
-int record_read_opts(record_t *r, const char *path, const rec_opts_t *o, char *err, size_t errlen)
+/* record_read_opts, or (st) record_stream_open's reading. */
+static int read_record(record_t *r, const char *path, const rec_opts_t *o, rec_stream_t *st, char *err, size_t errlen)
 {
     static const rec_opts_t none;
     if (!o) o = &none;
@@ -344,12 +365,12 @@ int record_read_opts(record_t *r, const char *path, const rec_opts_t *o, char *e
     int fmt = format_of(path, err, errlen), rc;
     if (fmt < 0) return -1;
     if (fmt == FMT_CSV) {
-        rc = record_read_csv(r, path, o, err, errlen);
+        rc = st ? record_cursor_csv(r, path, o, &st->cur[REC_AX], err, errlen) : record_read_csv(r, path, o, err, errlen);
         if (!rc) rec_copy(r->path, sizeof r->path, path);
     } else {
         rec_test_t t;
         if (open_test(&t, fmt, path, given_of(o), err, errlen) != 0) return -1;
-        rc = read_one(r, &t, o, err, errlen);
+        rc = read_one(r, &t, o, st, err, errlen);
         rec_test_free(&t);
     }
     if (rc != 0) {
@@ -359,6 +380,64 @@ int record_read_opts(record_t *r, const char *path, const rec_opts_t *o, char *e
     apply(r, o);
     check_known(r);
     return 0;
+}
+
+int record_read_opts(record_t *r, const char *path, const rec_opts_t *o, char *err, size_t errlen)
+{
+    return read_record(r, path, o, NULL, err, errlen);
+}
+
+/* ---- streams ------------------------------------------------------------- */
+
+/* A regular file (a CSV is read twice) in a format with a cursor. */
+static int streams(const char *path)
+{
+    char err[8];
+    struct stat st;
+    int fmt = format_of(path, err, sizeof err);
+    return fmt == FMT_EV5 || (fmt == FMT_CSV && strcmp(path, "-") && stat(path, &st) == 0 && S_ISREG(st.st_mode));
+}
+
+int record_stream_open(rec_stream_t **sp, record_t *r, const char *path, const rec_opts_t *o, char *err, size_t errlen)
+{
+    *sp = NULL;
+    if (!streams(path)) return 0;
+    rec_stream_t *s = calloc(1, sizeof *s);
+    if (!s) return rec_fail(err, errlen, path, 0, "out of memory");
+    if (read_record(r, path, o, s, err, errlen) != 0) {
+        record_stream_close(s);
+        return -1;
+    }
+    s->n = r->n;
+    *sp = s;
+    return 1;
+}
+
+int record_stream_next(rec_stream_t *s, double accel_g[3], char *err, size_t errlen)
+{
+    double rest[3];
+    int got = 1;
+    if (s->i == s->n) {   /* past the valid time the file is still checked to its end */
+        for (int k = 0; k < 3; k++)
+            while (s->cur[k] && (got = s->cur[k]->next(s->cur[k], rest, err, errlen)) != 0)
+                if (got < 0) return -1;
+        return 0;
+    }
+    accel_g[0] = accel_g[1] = accel_g[2] = 0;
+    for (int k = 0; k < 3 && got == 1; k++)
+        if (s->cur[k]) got = s->cur[k]->next(s->cur[k], accel_g + k, err, errlen);
+    if (got == 0) return rec_fail(err, errlen, "stream", 0, "ended at sample %zu of %zu", s->i, s->n);
+    if (got < 0) return -1;
+    s->i++;
+    return 1;
+}
+
+void record_stream_close(rec_stream_t *s)
+{
+    if (!s) return;
+    for (int k = 0; k < 3; k++)
+        if (s->cur[k]) s->cur[k]->close(s->cur[k]);
+    free(s);
 }
 
 int record_read(record_t *r, const char *path, char *err, size_t errlen)
@@ -400,7 +479,7 @@ int record_read_set(rec_set_t *s, const char *path, const char *const *sel, int 
             continue;
         }
         record_t *r = &s->rec[s->n];
-        if (take(r, &t, i, REC_AX, o->force, err, errlen) != 0) { record_free(r); goto out; }
+        if (take(r, &t, i, REC_AX, o->force, NULL, err, errlen) != 0) { record_free(r); goto out; }
         r->axes = 1;
         fill_test(r, &t, c);
         apply(r, o);

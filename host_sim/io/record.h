@@ -20,7 +20,7 @@ enum { REC_AX, REC_AY, REC_AZ, REC_YAW, REC_CHANNELS };
 
 /* Bounds of what a reader takes in (each refusal says which): */
 #define REC_MAX_CHANNELS 65536        /* channels a test's header lists */
-#define REC_MAX_SAMPLES 50000000u     /* samples per channel (400 MB as doubles) */
+#define REC_MAX_SAMPLES 50000000u     /* samples per channel read whole (400 MB as doubles) */
 #define REC_LINE_MAX 4096             /* bytes per text line, newline included */
 
 /* What a channel measures, and the unit its samples are held in. */
@@ -132,6 +132,34 @@ const char *record_setup_text(const record_t *r, char *buf, size_t n);
  * "rigid", "loadcell", "deformable", "unknown". */
 const char *rec_test_name(int test);
 const char *rec_barrier_name(int barrier);
+
+/* ---- a record read as it goes -------------------------------------------- */
+
+/* Samples a stream takes: the logger's 32-bit tick count (4.6 days at 10 kHz). */
+#define REC_STREAM_MAX_SAMPLES 4000000000u
+
+/* A record read sample by sample, for a replay in memory constant in the
+ * record's length: the readers' line buffers (about 13 KB per open file,
+ * up to three EV5 curves) besides the header's index, never the samples.
+ * What streams: our CSV from a regular file (two passes: the first checks
+ * every row and fixes the interval from the first time to the last, the
+ * second yields them) and NHTSA EV5 curves (one pass: the header gives the
+ * count and the interval). ISO-MME does not (a NOVALUE sample is filled
+ * from the next valid one), nor standard input (read once): read them whole.
+ */
+typedef struct rec_stream rec_stream_t;
+
+/* Open path as record_read_opts reads it: *r holds all that record gives
+ * (set-up, overrides, channel, n, dt_s, t0_s, axes, warn) but the samples
+ * (ch[] NULL), with the same errors. Returns 1 with *s open, 0 when the
+ * path does not stream (*s NULL, r untouched: read it whole), -1 with err. */
+int record_stream_open(rec_stream_t **s, record_t *r, const char *path, const rec_opts_t *o, char *err,
+                       size_t errlen);
+/* The next sample's accelerations, accel_g[0..r->axes), g: 1; 0 at the end
+ * of the record once the rest of the file is checked too (past a valid-time
+ * cut); -1 with err ("FILE:LINE: what is wrong") for a bad row. */
+int record_stream_next(rec_stream_t *s, double accel_g[3], char *err, size_t errlen);
+void record_stream_close(rec_stream_t *s);
 
 /* Time of sample i. */
 static inline double record_time(const record_t *r, size_t i) { return r->t0_s + (double)i * r->dt_s; }

@@ -169,81 +169,111 @@ static int field_number(char *s, char sep, double *v)
     return rec_number(s, v);
 }
 
-int record_read_csv(record_t *r, const char *path, const rec_opts_t *o, char *err, size_t errlen)
+/* Where the rows are: how many, the first time and the last, the step, the
+ * line of the first row and the blank lines after it. */
+typedef struct {
+    size_t n;
+    double t0, t_last, step;
+    long first, gaps;
+} csv_span_t;
+
+/* A CSV being read row by row (the whole-record reader and the cursor). */
+typedef struct {
+    rec_cursor_t c;            /* record_cursor_csv's view */
+    rec_text_t *t;
+    csv_head_t h;
+    int role[COL_USED], nroles;   /* the columns taken, the time first */
+    csv_span_t span;           /* of the rows read so far */
+    csv_span_t whole;          /* the cursor: of the whole file (its first pass) */
+    double dt;
+    char path[1024];
+} csv_rd_t;
+
+static int csv_begin(csv_rd_t *d, const char *path, const rec_opts_t *o, char *err, size_t errlen)
 {
-    rec_text_t *t = rec_text_new(path, err, errlen);
-    csv_head_t *h = calloc(1, sizeof *h);
-    rec_buf_t b = {0};
-    int rc = -1;
-    if (!t || !h) { if (t) rec_fail(err, errlen, t->path, 0, "out of memory"); goto out; }
-    if (header(t, h, o, err, errlen) != 0) goto out;
-    int role[COL_USED], nroles = 0;
+    if (!(d->t = rec_text_new(path, err, errlen)) || header(d->t, &d->h, o, err, errlen) != 0) return -1;
+    d->nroles = 0;
     for (int k = 0; k < COL_USED; k++)
-        if (h->use[k] >= 0) role[nroles++] = k;
-    b.nch = nroles;   /* column 0: the time */
-    double t_prev = 0, step = 0;
-    long first = 0, gaps = 0;   /* line of the first row; blank lines after it */
+        if (d->h.use[k] >= 0) d->role[d->nroles++] = k;
+    memset(&d->span, 0, sizeof d->span);
+    return 0;
+}
+
+static void csv_end(csv_rd_t *d)
+{
+    rec_text_free(d->t);
+    d->t = NULL;
+}
+
+/* The next row's values (the roles', time first, in s and g) in row[]: its
+ * fields and its step checked. 1, 0 at the end, -1 with err. */
+static int csv_row(csv_rd_t *d, double *row, size_t max, char *err, size_t errlen)
+{
+    rec_text_t *t = d->t;
+    const csv_head_t *h = &d->h;
+    csv_span_t *sp = &d->span;
     int got;
     while ((got = rec_next(t, err, errlen)) == 1) {
         char *s = rec_trim(t->buf);
-        if (!*s) { gaps += first > 0; continue; }
-        if (!first) first = t->line;
+        if (!*s) { sp->gaps += sp->first > 0; continue; }
+        if (!sp->first) sp->first = t->line;
         char *f[CSV_MAX_COLS + 1];
         int n = split(s, h->sep, f, CSV_MAX_COLS);
-        if (n != h->ncol) {
-            rec_fail(err, errlen, t->path, t->line, "%d fields, the header has %d", n > CSV_MAX_COLS ? CSV_MAX_COLS + 1 : n, h->ncol);
-            goto out;
-        }
-        double row[COL_USED];
-        for (int j = 0; j < nroles; j++) {
-            int c = h->use[role[j]];
-            if (field_number(f[c], h->sep, &row[j]) != 0) {
-                rec_fail(err, errlen, t->path, t->line, "%s `%s` is not a finite number", h->col[c].text, rec_trim(f[c]));
-                goto out;
-            }
-            row[j] *= h->factor[role[j]];
+        if (n != h->ncol)
+            return rec_fail(err, errlen, t->path, t->line, "%d fields, the header has %d", n > CSV_MAX_COLS ? CSV_MAX_COLS + 1 : n,
+                            h->ncol);
+        for (int j = 0; j < d->nroles; j++) {
+            int c = h->use[d->role[j]];
+            if (field_number(f[c], h->sep, &row[j]) != 0)
+                return rec_fail(err, errlen, t->path, t->line, "%s `%s` is not a finite number", h->col[c].text, rec_trim(f[c]));
+            row[j] *= h->factor[d->role[j]];
         }
         double ts = row[0];
-        if (b.n == 1) {
-            step = ts - t_prev;
-            if (!(step > 0)) { rec_fail(err, errlen, t->path, t->line, "time %.9g does not increase", ts); goto out; }
-        } else if (b.n > 1 && fabs((ts - t_prev) - step) > 0.05 * step) {
-            rec_fail(err, errlen, t->path, t->line, "irregular time step %.9g s (the interval is %.9g s)", ts - t_prev, step);
-            goto out;
+        if (sp->n == 1) {
+            sp->step = ts - sp->t_last;
+            if (!(sp->step > 0)) return rec_fail(err, errlen, t->path, t->line, "time %.9g does not increase", ts);
+        } else if (sp->n > 1 && fabs((ts - sp->t_last) - sp->step) > 0.05 * sp->step) {
+            return rec_fail(err, errlen, t->path, t->line, "irregular time step %.9g s (the interval is %.9g s)",
+                            ts - sp->t_last, sp->step);
         }
-        t_prev = ts;
-        if (rec_buf_push(&b, row) != 0) {
-            rec_fail(err, errlen, t->path, t->line, b.n >= REC_MAX_SAMPLES ? "more than %u samples" : "out of memory",
-                     REC_MAX_SAMPLES);
-            goto out;
-        }
+        if (sp->n >= max) return rec_fail(err, errlen, t->path, t->line, "more than %zu samples", max);
+        if (sp->n == 0) sp->t0 = ts;
+        sp->t_last = ts;
+        sp->n++;
+        return 1;
     }
-    if (got < 0) goto out;
-    if (b.n < REC_MIN_SAMPLES) {
-        rec_fail(err, errlen, t->path, t->line, "%zu samples, need at least %d", b.n, REC_MIN_SAMPLES);
-        goto out;
-    }
-    const double *tm = b.ch[0];
-    r->t0_s = tm[0];
-    r->dt_s = (tm[b.n - 1] - tm[0]) / (double)(b.n - 1);
+    return got;
+}
+
+/* The fixed interval of the rows read (all of them), its rate checked. */
+static int csv_interval(csv_rd_t *d, char *err, size_t errlen)
+{
+    const csv_span_t *sp = &d->span;
     char why[160];
-    if (lim_check(LIM_RATE, 1 / r->dt_s, "1/interval", why, sizeof why) != 0) {
-        rec_fail(err, errlen, t->path, 0, "%s", why);
-        goto out;
-    }
-    /* slow drift passes the per-step check: every time against the straight line */
-    for (size_t i = 0; i < b.n; i++)
-        if (fabs(tm[i] - (r->t0_s + (double)i * r->dt_s)) > 0.1 * r->dt_s) {
-            rec_fail(err, errlen, t->path, gaps ? 0 : first + (long)i, "time %.9g of sample %zu drifts off the fixed interval %.9g s",
-                     tm[i], i + 1, r->dt_s);
-            goto out;
-        }
-    for (int j = 1; j < nroles; j++) {
-        static const int slot[COL_USED] = {-1, REC_AX, REC_AY, REC_AZ, REC_YAW};
-        r->ch[slot[role[j]]] = b.ch[j];
-        b.ch[j] = NULL;
-    }
-    r->n = b.n;
+    if (sp->n < REC_MIN_SAMPLES)
+        return rec_fail(err, errlen, d->t->path, d->t->line, "%zu samples, need at least %d", sp->n, REC_MIN_SAMPLES);
+    d->dt = (sp->t_last - sp->t0) / (double)(sp->n - 1);
+    if (lim_check(LIM_RATE, 1 / d->dt, "1/interval", why, sizeof why) != 0)
+        return rec_fail(err, errlen, d->t->path, 0, "%s", why);
+    return 0;
+}
+
+/* Slow drift passes the per-step check: sample i's time against the straight
+ * line through the first and last of the whole file (sp). */
+static int csv_on_line(const csv_rd_t *d, const csv_span_t *sp, size_t i, double ts, char *err, size_t errlen)
+{
+    if (fabs(ts - (sp->t0 + (double)i * d->dt)) <= 0.1 * d->dt) return 0;
+    return rec_fail(err, errlen, d->t->path, sp->gaps ? 0 : sp->first + (long)i,
+                    "time %.9g of sample %zu drifts off the fixed interval %.9g s", ts, i + 1, d->dt);
+}
+
+/* The record's description of the CSV (all but its samples). */
+static void csv_describe(record_t *r, const csv_rd_t *d, const char *path)
+{
+    const csv_head_t *h = &d->h;
+    r->n = d->span.n;
+    r->t0_s = d->span.t0;
+    r->dt_s = d->dt;
     r->axes = h->naxes;
     rec_chan_t *c = &r->chan;
     c->number = h->use[COL_A] + 1;
@@ -255,10 +285,82 @@ int record_read_csv(record_t *r, const char *path, const rec_opts_t *o, char *er
     c->valid_to_s = INFINITY;
     const char *base = strcmp(path, "-") ? strrchr(path, '/') : NULL;
     snprintf(r->name, sizeof r->name, "%s", strcmp(path, "-") ? (base ? base + 1 : path) : "standard input");
+}
+
+int record_read_csv(record_t *r, const char *path, const rec_opts_t *o, char *err, size_t errlen)
+{
+    csv_rd_t *d = calloc(1, sizeof *d);
+    rec_buf_t b = {0};
+    int rc = -1, got;
+    if (!d) { rec_fail(err, errlen, path, 0, "out of memory"); goto out; }
+    if (csv_begin(d, path, o, err, errlen) != 0) goto out;
+    b.nch = d->nroles;   /* column 0: the time */
+    double row[COL_USED];
+    while ((got = csv_row(d, row, REC_MAX_SAMPLES, err, errlen)) == 1)
+        if (rec_buf_push(&b, row) != 0) {
+            rec_fail(err, errlen, d->t->path, d->t->line, "out of memory");
+            goto out;
+        }
+    if (got < 0 || csv_interval(d, err, errlen) != 0) goto out;
+    for (size_t i = 0; i < b.n; i++)
+        if (csv_on_line(d, &d->span, i, b.ch[0][i], err, errlen) != 0) goto out;
+    for (int j = 1; j < d->nroles; j++) {
+        static const int slot[COL_USED] = {-1, REC_AX, REC_AY, REC_AZ, REC_YAW};
+        r->ch[slot[d->role[j]]] = b.ch[j];
+        b.ch[j] = NULL;
+    }
+    csv_describe(r, d, path);
     rc = 0;
 out:
-    rec_text_free(t);
-    free(h);
+    if (d) csv_end(d);
+    free(d);
     rec_buf_free(&b);
     return rc;
+}
+
+/* ---- the cursor: a second pass yields the rows the first checked ---------- */
+
+static void cursor_close(rec_cursor_t *c)
+{
+    csv_rd_t *d = (csv_rd_t *)c;
+    csv_end(d);
+    free(d);
+}
+
+static int cursor_next(rec_cursor_t *c, double *v, char *err, size_t errlen)
+{
+    csv_rd_t *d = (csv_rd_t *)c;
+    double row[COL_USED];
+    int got = csv_row(d, row, d->whole.n, err, errlen);
+    if (got < 0) return -1;
+    c->line = d->t->line;
+    if (got == 0)
+        return d->span.n == d->whole.n ? 0 : rec_fail(err, errlen, d->t->path, d->t->line, "the file changed while read");
+    if (csv_on_line(d, &d->whole, d->span.n - 1, row[0], err, errlen) != 0) return -1;
+    for (int k = 0; k < c->width; k++) v[k] = row[1 + k];
+    return 1;
+}
+
+int record_cursor_csv(record_t *r, const char *path, const rec_opts_t *o, rec_cursor_t **out, char *err, size_t errlen)
+{
+    static const rec_opts_t none;
+    if (!o) o = &none;
+    csv_rd_t *d = calloc(1, sizeof *d);
+    if (!d) return rec_fail(err, errlen, path, 0, "out of memory");
+    rec_copy(d->path, sizeof d->path, path);
+    double row[COL_USED];
+    int got;
+    if (csv_begin(d, d->path, o, err, errlen) != 0) goto fail;
+    while ((got = csv_row(d, row, REC_STREAM_MAX_SAMPLES, err, errlen)) == 1) continue;
+    if (got < 0 || csv_interval(d, err, errlen) != 0) goto fail;
+    d->whole = d->span;
+    csv_describe(r, d, d->path);
+    csv_end(d);
+    if (csv_begin(d, d->path, o, err, errlen) != 0) goto fail;
+    d->c = (rec_cursor_t){d->whole.n, d->dt, d->whole.t0, d->h.naxes, 0, cursor_next, cursor_close};
+    *out = &d->c;
+    return 0;
+fail:
+    cursor_close(&d->c);
+    return -1;
 }

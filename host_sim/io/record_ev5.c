@@ -222,68 +222,114 @@ out:
     return rc;
 }
 
-/* The samples of curve i, in the unit its quantity is held in. */
-static int curve(rec_test_t *t, int i, rec_samples_t *s, char *err, size_t errlen)
+/* A curve read as it goes: its header row (copied: the cursor outlives the
+ * test's index) and its file. */
+typedef struct {
+    rec_cursor_t c;
+    ev5_row_t rw;
+    rec_text_t *x;
+    char cpath[1040], hpath[1040];
+    size_t got;
+} ev5_cur_t;
+
+static void curve_close(rec_cursor_t *c)
 {
-    ev5_t *e = t->fmt;
-    const rec_chan_t *c = &t->chan[i];
-    const ev5_row_t *rw = &e->row[i];
-    char cpath[1040], why[160];
-    if (rw->factor == 0)
-        return rec_fail(err, errlen, t->path, rw->line, "unknown units `%s` for curve %d (want G'S or m/s**2)",
-                        rw->yunits, c->number);
-    if (!rec_same(rw->xunits, "SEC"))
-        return rec_fail(err, errlen, t->path, rw->line, "time units `%s`, want SEC", rw->xunits);
-    double want = rw->nlp - rw->nfp + 1;
-    if (want < REC_MIN_SAMPLES || want > REC_MAX_SAMPLES)
-        return rec_fail(err, errlen, t->path, rw->line, "%.0f samples (NFP..NLP), need %d..%u", want, REC_MIN_SAMPLES,
-                        REC_MAX_SAMPLES);
-    if (lim_check(LIM_RATE, 1e6 / rw->delt_us, "1/DELT", why, sizeof why) != 0)
-        return rec_fail(err, errlen, t->path, rw->line, "%s", why);
-    if (e->curve_path && c->number == e->curno) snprintf(cpath, sizeof cpath, "%s", e->curve_path);
-    else snprintf(cpath, sizeof cpath, "%s.%03d", e->stem, c->number);
-    const double dt = rw->delt_us * 1e-6;
-    rec_text_t *x = rec_text_new(cpath, err, errlen);
-    if (!x) return -1;
-    size_t cap = 0;
-    int got, rc = -1;
+    ev5_cur_t *k = (ev5_cur_t *)c;
+    rec_text_free(k->x);
+    free(k);
+}
+
+/* The next sample, in the unit its quantity is held in: each line checked
+ * against the header's row (NFP..NLP at DELT). */
+static int curve_next(rec_cursor_t *c, double *v, char *err, size_t errlen)
+{
+    ev5_cur_t *k = (ev5_cur_t *)c;
+    const ev5_row_t *rw = &k->rw;
+    rec_text_t *x = k->x;
+    const double want = (double)c->n;
+    int got;
     while ((got = rec_next(x, err, errlen)) == 1) {
         char *p = rec_trim(x->buf);
         if (!*p) continue;
+        c->line = x->line;
         char *sep = p + strcspn(p, "\t ,");
-        if (!*sep) { rec_fail(err, errlen, cpath, x->line, "want two columns: time and value"); goto out; }
+        if (!*sep) return rec_fail(err, errlen, k->cpath, x->line, "want two columns: time and value");
         *sep = 0;
         double ts, a;
-        if (rec_number(p, &ts) != 0 || rec_number(sep + 1, &a) != 0) {
-            rec_fail(err, errlen, cpath, x->line, "time `%s` or value `%s` is not a finite number", p, rec_trim(sep + 1));
-            goto out;
-        }
-        if ((double)s->n == want) {
-            rec_fail(err, errlen, cpath, x->line, "more samples than NLP - NFP + 1 = %.0f (header %s:%ld)", want,
-                     t->path, rw->line);
-            goto out;
-        }
-        double expect = (rw->nfp + (double)s->n) * dt;
-        if (fabs(ts - expect) > 0.1 * dt) {
-            rec_fail(err, errlen, cpath, x->line, "time %.9g, want %.9g for sample %.0f at DELT %g us (irregular time step)",
-                     ts, expect, rw->nfp + (double)s->n, rw->delt_us);
-            goto out;
-        }
-        if (rec_samples_push(s, a * rw->factor, 0, &cap) != 0) { rec_fail(err, errlen, cpath, x->line, "out of memory"); goto out; }
+        if (rec_number(p, &ts) != 0 || rec_number(sep + 1, &a) != 0)
+            return rec_fail(err, errlen, k->cpath, x->line, "time `%s` or value `%s` is not a finite number", p,
+                            rec_trim(sep + 1));
+        if ((double)k->got == want)
+            return rec_fail(err, errlen, k->cpath, x->line, "more samples than NLP - NFP + 1 = %.0f (header %s:%ld)",
+                            want, k->hpath, rw->line);
+        double expect = (rw->nfp + (double)k->got) * c->dt_s;
+        if (fabs(ts - expect) > 0.1 * c->dt_s)
+            return rec_fail(err, errlen, k->cpath, x->line,
+                            "time %.9g, want %.9g for sample %.0f at DELT %g us (irregular time step)", ts, expect,
+                            rw->nfp + (double)k->got, rw->delt_us);
+        k->got++;
+        *v = a * rw->factor;
+        return 1;
     }
-    if (got < 0) goto out;
-    if ((double)s->n != want) {
-        rec_fail(err, errlen, cpath, x->line, "%zu samples, the header (%s:%ld) says NFP..NLP = %.0f..%.0f (%.0f)", s->n,
-                 t->path, rw->line, rw->nfp, rw->nlp, want);
-        goto out;
+    if (got < 0) return -1;
+    if ((double)k->got != want)
+        return rec_fail(err, errlen, k->cpath, x->line, "%zu samples, the header (%s:%ld) says NFP..NLP = %.0f..%.0f (%.0f)",
+                        k->got, k->hpath, rw->line, rw->nfp, rw->nlp, want);
+    return 0;
+}
+
+/* Curve i as a cursor, at most max samples. */
+static int curve_cursor(rec_test_t *t, int i, size_t max, rec_cursor_t **out, char *err, size_t errlen)
+{
+    ev5_t *e = t->fmt;
+    const rec_chan_t *ch = &t->chan[i];
+    const ev5_row_t *rw = &e->row[i];
+    char why[160];
+    if (rw->factor == 0)
+        return rec_fail(err, errlen, t->path, rw->line, "unknown units `%s` for curve %d (want G'S or m/s**2)",
+                        rw->yunits, ch->number);
+    if (!rec_same(rw->xunits, "SEC"))
+        return rec_fail(err, errlen, t->path, rw->line, "time units `%s`, want SEC", rw->xunits);
+    double want = rw->nlp - rw->nfp + 1;
+    if (want < REC_MIN_SAMPLES || want > (double)max)
+        return rec_fail(err, errlen, t->path, rw->line, "%.0f samples (NFP..NLP), need %d..%zu", want, REC_MIN_SAMPLES,
+                        max);
+    if (lim_check(LIM_RATE, 1e6 / rw->delt_us, "1/DELT", why, sizeof why) != 0)
+        return rec_fail(err, errlen, t->path, rw->line, "%s", why);
+    ev5_cur_t *k = calloc(1, sizeof *k);
+    if (!k) return rec_fail(err, errlen, t->path, rw->line, "out of memory");
+    if (e->curve_path && ch->number == e->curno) snprintf(k->cpath, sizeof k->cpath, "%s", e->curve_path);
+    else snprintf(k->cpath, sizeof k->cpath, "%s.%03d", e->stem, ch->number);
+    rec_copy(k->hpath, sizeof k->hpath, t->path);
+    k->rw = *rw;
+    const double dt = rw->delt_us * 1e-6;
+    k->c = (rec_cursor_t){(size_t)want, dt, rw->nfp * dt, 1, 0, curve_next, curve_close};
+    if (!(k->x = rec_text_new(k->cpath, err, errlen))) {
+        free(k);
+        return -1;
     }
-    s->dt_s = dt;
-    s->t0_s = rw->nfp * dt;
-    rc = 0;
-out:
-    rec_text_free(x);
-    if (rc) rec_samples_free(s);
-    return rc;
+    *out = &k->c;
+    return 0;
+}
+
+/* The samples of curve i, whole. */
+static int curve(rec_test_t *t, int i, rec_samples_t *s, char *err, size_t errlen)
+{
+    rec_cursor_t *c;
+    if (curve_cursor(t, i, REC_MAX_SAMPLES, &c, err, errlen) != 0) return -1;
+    size_t cap = 0;
+    double v;
+    int got;
+    while ((got = c->next(c, &v, err, errlen)) == 1)
+        if (rec_samples_push(s, v, 0, &cap) != 0) {
+            got = rec_fail(err, errlen, ((ev5_cur_t *)c)->cpath, c->line, "out of memory");
+            break;
+        }
+    s->dt_s = c->dt_s;
+    s->t0_s = c->t0_s;
+    c->close(c);
+    if (got) rec_samples_free(s);
+    return got ? -1 : 0;
 }
 
 static void release(rec_test_t *t)
@@ -301,6 +347,7 @@ int rec_ev5_open(rec_test_t *t, const char *path, char *err, size_t errlen)
     t->fmt = e;
     t->release = release;
     t->samples = curve;
+    t->cursor = curve_cursor;
     t->word = "curve";
     t->selectors = "LOC:AXIS such as FLRR:XG, or a glob on it";
     const char *dot = strrchr(path, '.');

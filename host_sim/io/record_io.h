@@ -99,6 +99,21 @@ void rec_samples_free(rec_samples_t *s);
 /* Append one sample (missing: no value); -1 beyond REC_MAX_SAMPLES or out of memory. */
 int rec_samples_push(rec_samples_t *s, double v, int missing, size_t *cap);
 
+/* A channel read sample by sample, as the file goes (what a whole-record
+ * reader and a stream share): n samples at dt_s from t0_s, known when it
+ * opens; each next() yields `width` values (a CSV row: x, and y and z with
+ * three axes), 1, or 0 at the end once the whole file has been checked (the
+ * count against n), or -1 with err ("FILE:LINE: ..."). */
+typedef struct rec_cursor rec_cursor_t;
+struct rec_cursor {
+    size_t n;
+    double dt_s, t0_s;
+    int width;
+    long line;                 /* the line of the last value (messages) */
+    int (*next)(rec_cursor_t *c, double *v, char *err, size_t errlen);
+    void (*close)(rec_cursor_t *c);
+};
+
 /* ---- a test's index ---------------------------------------------------------- */
 
 typedef struct rec_test rec_test_t;
@@ -117,6 +132,9 @@ struct rec_test {
     void *fmt;                 /* the format's own data */
     /* samples of channel i (it may complete chan[i]: unit, status) */
     int (*samples)(rec_test_t *t, int i, rec_samples_t *s, char *err, size_t errlen);
+    /* or a cursor on them, at most max samples (NULL: the format cannot stream;
+     * the cursor needs nothing of t once open) */
+    int (*cursor)(rec_test_t *t, int i, size_t max, rec_cursor_t **c, char *err, size_t errlen);
     void (*release)(rec_test_t *t);
 };
 
@@ -128,6 +146,10 @@ void rec_test_free(rec_test_t *t);
 int rec_ev5_open(rec_test_t *t, const char *path, char *err, size_t errlen);
 int rec_mme_open(rec_test_t *t, const char *path, char *err, size_t errlen);
 int record_read_csv(record_t *r, const char *path, const rec_opts_t *o, char *err, size_t errlen);
+/* The CSV as a cursor (a regular file: two passes, the interval from the
+ * first): r as record_read_csv fills it, without samples. */
+int record_cursor_csv(record_t *r, const char *path, const rec_opts_t *o, rec_cursor_t **c, char *err,
+                      size_t errlen);
 
 /* A stated end of valid data in a comment ("No valid data after 67ms"), in
  * seconds; INFINITY when there is none. */

@@ -86,6 +86,16 @@ int rec_next(rec_text_t *t, char *err, size_t errlen)
     size_t n = 0;
     int c;
     for (;;) {
+        size_t avail = t->len - t->pos, k = sizeof t->buf - 1 - n;   /* bytes that may still be stored */
+        if (avail) {   /* the clean run in the read-ahead at once: up to a newline, a NUL or the room */
+            const char *p = t->in + t->pos, *end;
+            if (avail < k) k = avail;
+            if ((end = memchr(p, '\n', k))) k = (size_t)(end - p);
+            if ((end = memchr(p, 0, k))) k = (size_t)(end - p);
+            memcpy(t->buf + n, p, k);
+            n += k;
+            t->pos += k;
+        }
         c = next_byte(t);
         if (c < 0 || c == '\n') break;
         if (c == 0)
@@ -111,9 +121,38 @@ char *rec_trim(char *s)
     return s;
 }
 
+/* A plain decimal (sign, digits, a point; no exponent) of at most 15
+ * significant digits, scaled by at most 10^-22: M / 10^k of two exact
+ * doubles, one correctly rounded division, which is strtod's correctly
+ * rounded result (Clinger's fast path), at a tenth of its cost. -1: leave
+ * it to strtod. */
+static int fast_decimal(const char *s, double *v, char **end)
+{
+    static const double ten[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
+                                 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    const char *p = s;
+    int neg = *p == '-', digits = 0, scale = 0, any = 0, point = 0;
+    unsigned long long m = 0;
+    if (*p == '-' || *p == '+') p++;
+    for (;; p++) {
+        if (*p == '.' && !point) { point = 1; continue; }
+        if (*p < '0' || *p > '9') break;
+        if ((m || *p != '0') && ++digits > 15) return -1;
+        m = m * 10 + (unsigned)(*p - '0');
+        scale += point;
+        any = 1;
+    }
+    if (!any || scale > 22 || *p == 'e' || *p == 'E' || *p == 'x' || *p == 'X') return -1;
+    double x = (double)m / ten[scale];
+    *v = neg ? -x : x;
+    *end = (char *)p;
+    return 0;
+}
+
 /* strtod with an underflow (a subnormal or zero result) taken as a number. */
 static int to_double(const char *s, double *v, char **end)
 {
+    if (fast_decimal(s, v, end) == 0) return 0;
     errno = 0;
     double x = strtod(s, end);
     if (*end == s) return -1;

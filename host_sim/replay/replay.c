@@ -21,20 +21,16 @@ void replay_arrays(hal_host_arrays_t *a, const record_t *r, const uint32_t *flag
     *a = (hal_host_arrays_t){r->n, 1.0 / r->dt_s, {r->ch[REC_AX], three ? r->ch[REC_AY] : NULL, three ? r->ch[REC_AZ] : NULL}, flags, 0, r->t0_s, 1};  /* t = 0: first contact */
 }
 
-int replay_run(const record_t *r, const replay_opts_t *o, replay_result_t *out, char *err, size_t errlen)
+/* The logger over feed, r's description (replay_run, replay_stream). */
+static int replay_feed(const record_t *r, const hal_host_feed_t *feed, const replay_opts_t *o, replay_result_t *out,
+                       char *err, size_t errlen)
 {
-    static const replay_opts_t defaults;
     static logger_t lg;   /* ~30 KB at the host's 50 kHz capacity: keep it off the stack */
-    if (!o) o = &defaults;
     memset(out, 0, sizeof *out);
     hal_host_opts_t ho = {.v0_ms = r->v0_kmh > 0 ? r->v0_kmh / 3.6 : 0.0, .range_g = o->range_g,
                           .realtime = o->realtime, .faults = o->faults, .n_faults = o->n_faults};
-    hal_host_arrays_t arr;
-    hal_host_feed_t feed;
-    replay_arrays(&arr, r, o->flags ? o->flags : r->flags);   /* the file's missing samples, or injected faults */
-    hal_host_feed_arrays(&feed, &arr);
     const char *file = *r->path ? r->path : r->name;
-    if (r->n == 0 || !r->ch[REC_AX] || hal_host_open(&feed, &ho) != 0) {
+    if (r->n == 0 || hal_host_open(feed, &ho) != 0) {
         snprintf(err, errlen, "%s: nothing to replay (no samples)", file);
         return -1;
     }
@@ -90,4 +86,54 @@ int replay_run(const record_t *r, const replay_opts_t *o, replay_result_t *out, 
     out->meta.events = out->events;
     hal_host_close();
     return 0;
+}
+
+static const replay_opts_t defaults;
+
+int replay_run(const record_t *r, const replay_opts_t *o, replay_result_t *out, char *err, size_t errlen)
+{
+    if (!o) o = &defaults;
+    hal_host_arrays_t arr;
+    hal_host_feed_t feed;
+    replay_arrays(&arr, r, o->flags ? o->flags : r->flags);   /* the file's missing samples, or injected faults */
+    hal_host_feed_arrays(&feed, &arr);
+    if (!r->ch[REC_AX]) {
+        memset(out, 0, sizeof *out);
+        snprintf(err, errlen, "%s: nothing to replay (no samples)", *r->path ? r->path : r->name);
+        return -1;
+    }
+    return replay_feed(r, &feed, o, out, err, errlen);
+}
+
+/* The stream as a feed: a bad row ends it, remembered. */
+typedef struct {
+    rec_stream_t *s;
+    const uint32_t *flags;
+    size_t i;
+    int failed;
+    char *err;
+    size_t errlen;
+} stream_feed_t;
+
+static int stream_next(void *ctx, double accel_g[3], uint32_t *flags)
+{
+    stream_feed_t *f = ctx;
+    int got = f->failed ? 0 : record_stream_next(f->s, accel_g, f->err, f->errlen);
+    if (got < 0) f->failed = 1;
+    if (got != 1) return 0;
+    *flags = f->flags ? f->flags[f->i] : HAL_SAMPLE_OK;
+    f->i++;
+    return 1;
+}
+
+int replay_stream(const record_t *r, rec_stream_t *s, const replay_opts_t *o, replay_result_t *out, char *err,
+                  size_t errlen)
+{
+    if (!o) o = &defaults;
+    stream_feed_t f = {s, o->flags, 0, 0, err, errlen};
+    const hal_host_feed_t feed = {1.0 / r->dt_s, r->axes == 3 ? 3 : 1, stream_next, &f, r->t0_s, 1};
+    int rc = replay_feed(r, &feed, o, out, err, errlen);
+    double rest[3];
+    while (!f.failed && stream_next(&f, rest, &(uint32_t){0})) continue;   /* what the logger left: checked too */
+    return f.failed ? -1 : rc;
 }

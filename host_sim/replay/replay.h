@@ -48,4 +48,13 @@ void replay_arrays(hal_host_arrays_t *a, const record_t *r, const uint32_t *flag
  * beyond the core's capacity, no samples). */
 int replay_run(const record_t *r, const replay_opts_t *o, replay_result_t *out, char *err, size_t errlen);
 
+/* The same over a stream (io/record.h: r from record_stream_open), in
+ * memory constant in the record's length; the report is replay_run's on the
+ * same record, byte for byte. A bad row anywhere in the file (the logger's
+ * run ends at it; the rest after the logger stops is read to the end too)
+ * returns -1 with err "FILE:LINE: ...". o->flags, if given, is indexed by
+ * sample as in replay_run. */
+int replay_stream(const record_t *r, rec_stream_t *s, const replay_opts_t *o, replay_result_t *out, char *err,
+                  size_t errlen);
+
 #endif

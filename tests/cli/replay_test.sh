@@ -103,6 +103,24 @@ bad "no header" "$tmp/bad3.csv" 1 "missing header"
 $CS replay "$tmp/missing.csv" >"$tmp/bo" 2>"$tmp/be"; rc=$?
 [ $rc -ne 0 ] && [ ! -s "$tmp/bo" ] && grep -q "$tmp/missing.csv" "$tmp/be" && pass || flunk "missing file"
 
+# a CSV file and an EV5 curve stream (constant memory): report and stderr
+# byte for byte as with the whole record read first (--whole)
+for f in $EV5 tests/data/nhtsa-10146/v10146.093 "$tmp/t.csv"; do
+    for j in "" --json; do
+        $CS replay "$f" $j >"$tmp/st" 2>"$tmp/ste"; a=$?
+        $CS replay "$f" $j --whole >"$tmp/wh" 2>"$tmp/whe"; b=$?
+        [ $a -eq $b ] && cmp -s "$tmp/st" "$tmp/wh" && cmp -s "$tmp/ste" "$tmp/whe" && pass ||
+            flunk "replay $f $j: streamed and whole differ"
+    done
+done
+# a bad row the stream meets while the logger runs (line 3000 of 3500): exit 1,
+# FILE:LINE on stderr, no partial report
+cp $EV5 "$tmp/b.EV5"
+awk 'NR == 3000 { print "0.2499\tzz"; next } { print }' tests/data/nhtsa-10146/v10146.093 >"$tmp/b.093"
+$CS replay "$tmp/b.EV5" >"$tmp/bo" 2>"$tmp/be"; rc=$?
+[ $rc -eq 1 ] && [ ! -s "$tmp/bo" ] && grep -q "$tmp/b.093:3000: time .* or value .zz. is not a finite number" "$tmp/be" &&
+    pass || flunk "bad row mid-stream: exit $rc, stdout $(wc -c <"$tmp/bo") bytes, stderr $(cat "$tmp/be")"
+
 # --inject from the command line: the faults the host HAL injects are the
 # report's (counted, and in the JSON); every sample missing is exit 4 with
 # the report written ("No impact detected" would be a lie: all_faulty)

@@ -29,10 +29,20 @@
 #define V0 (56.0 / 3.6)
 
 static double xs[N], vs[N], acc[N];
-/* every forecast of the last feed(), in order (predict_latest after each) */
 #define FC_MAX 64
-static predict_result_t fc[FC_MAX];
-static int n_fc;
+
+/* One prediction run: the model the logger holds, the truth of the car it
+ * crashed, and every forecast of the run in order (predict_latest after each). */
+typedef struct { double cm, tm, asi; } outcome_t;
+typedef struct {
+    lpm_model_t m;
+    predict_t p;
+    outcome_t tr;
+    int n;              /* reported predictions */
+    double steps;       /* the most lpm model steps in one tick */
+    predict_result_t fc[FC_MAX];
+    int n_fc;
+} run_t;
 
 static void model_pwl(lpm_model_t *m, double mass)
 {
@@ -65,8 +75,6 @@ static void truth(const lpm_model_t *m, int sub)
     }
 }
 
-typedef struct { double cm, tm, asi; } outcome_t;
-
 static outcome_t outcome(void)
 {
     outcome_t o = { 0, 0, 0 };
@@ -83,10 +91,12 @@ static outcome_t outcome(void)
     return o;
 }
 
-/* Feed the predictor the truth's state from sample k_trig on; returns the
- * worst number of lpm model steps it took in one tick (from the state's t). */
-static int feed(predict_t *p, int k_trig, double *max_steps)
+/* Feed the predictor the truth's state from sample k_trig on; records its
+ * forecasts and the worst number of lpm model steps it took in one tick
+ * (from the state's t). */
+static void feed(run_t *u, int k_trig)
 {
+    predict_t *p = &u->p;
     kin_result_t r;
     static asi_t w;   /* the logger's ASI window, fed the truth's acceleration */
     double best = 0, tmax = 0;
@@ -94,8 +104,8 @@ static int feed(predict_t *p, int k_trig, double *max_steps)
     asi_init(&w, FS);
     memset(&r, 0, sizeof r);
     r.triggered = 1; r.crush_known = 1; r.pol = -1;
-    *max_steps = 0;
-    n_fc = 0;
+    u->steps = 0;
+    u->n_fc = 0;
     for (int k = 0; k < N; k++) {
         cs_real a3[CS_AXES] = {(cs_real)(acc[k] / CS_G), 0, 0};
         asi_step(&w, a3);
@@ -110,168 +120,286 @@ static int feed(predict_t *p, int k_trig, double *max_steps)
         r.t_max_crush_s = (cs_real)tmax;
         double t_before = p->busy ? (double)p->s.t : -1;
         predict_step(p, &r, &w);
-        if ((int)predict_made(p) > n_fc && n_fc < FC_MAX) {
-            CHECK((int)predict_made(p) == n_fc + 1, "one forecast completes at a time");
+        if ((int)predict_made(p) > u->n_fc && u->n_fc < FC_MAX) {
+            CHECK((int)predict_made(p) == u->n_fc + 1, "one forecast completes at a time");
             CHECK(!p->busy, "a finished forecast's tick starts no other");
-            fc[n_fc++] = *predict_latest(p);
+            u->fc[u->n_fc++] = *predict_latest(p);
         }
         if (t_before >= 0 && p->busy) {
             double steps = ((double)p->s.t - t_before) / (double)p->grid_dt * PREDICT_SUBSTEPS;
-            if (steps > *max_steps) *max_steps = steps;
+            if (steps > u->steps) u->steps = steps;
         }
     }
-    return predict_count(p);
+    u->n = predict_count(p);
 }
 
-int main(void)
+/* u->m predicted from trigger sample k_trig on the truth of the car `car`. */
+static void run(run_t *u, const lpm_model_t *car, int k_trig)
+{
+    truth(car, 100);
+    u->tr = outcome();
+    predict_init(&u->p, &u->m, (cs_real)V0, FS);
+    feed(u, k_trig);
+}
+
+/* The 1500 kg car, its own model, triggered at sample 15 (2 ms); run once. */
+static const run_t *car_1500(void)
+{
+    static run_t u;
+    static int made;
+    if (!made) {
+        made = 1;
+        model_pwl(&u.m, 1500);
+        run(&u, &u.m, 15);
+        printf("truth: max crush %.4f m at %.4f s, ASI %.4f\n", u.tr.cm, u.tr.tm, u.tr.asi);
+    }
+    return &u;
+}
+
+static const double at_want[PREDICT_MAX] = { 0.010, 0.020, 0.030 };
+
+/* The truth itself is a frontal crash of a car (against ordinary crush and stop times). */
+static void truth_is_a_plausible_crash(void)
+{
+    const outcome_t tr = car_1500()->tr;
+    CHECK(tr.cm > 0.3 && tr.cm < 1.2, "truth crush plausible (%g m)", tr.cm);
+    CHECK(tr.tm > 0.03 && tr.tm < 0.2, "truth time plausible (%g s)", tr.tm);
+}
+
+/* At 10 kHz the predictor works on a 1 ms grid of 50 intervals (the ASI's 50 ms window). */
+static void grid_is_1ms_and_window_50_intervals(void)
 {
     lpm_model_t m;
     predict_t p;
-    double steps;
     model_pwl(&m, 1500);
-
-    /* discretisation of the predictor's own step vs the fine truth */
-    truth(&m, 100);
-    outcome_t tr = outcome();
-    printf("truth: max crush %.4f m at %.4f s, ASI %.4f\n", tr.cm, tr.tm, tr.asi);
-    CHECK(tr.cm > 0.3 && tr.cm < 1.2, "truth crush plausible (%g m)", tr.cm);
-    CHECK(tr.tm > 0.03 && tr.tm < 0.2, "truth time plausible (%g s)", tr.tm);
-
     CHECK(predict_init(&p, &m, (cs_real)V0, FS) == 0, "init");
     CHECK(p.grid_n == 10 && p.win == 50, "10 kHz: 1 ms grid, 50 intervals (%u, %u)", p.grid_n, p.win);
-    int n = feed(&p, 15, &steps);
-    CHECK(n == PREDICT_MAX, "three predictions (%d)", n);
-    static const double at_want[PREDICT_MAX] = { 0.010, 0.020, 0.030 };
-    for (int i = 0; i < n; i++) {
-        const predict_result_t *o = predict_get(&p, i);
+}
+
+/* The predictions at 10, 20, 30 ms land on the fine truth within the step's
+ * own discretisation error: 0.5 % crush, 0.5 ms time, 1 % ASI. */
+static void reported_within_step_error_of_truth(void)
+{
+    const run_t *u = car_1500();
+    const outcome_t tr = u->tr;
+    CHECK(u->n == PREDICT_MAX, "three predictions (%d)", u->n);
+    for (int i = 0; i < u->n; i++) {
+        const predict_result_t *o = predict_get(&u->p, i);
         printf("  at %.4f s: crush %.4f m at %.4f s, ASI %.4f\n", (double)o->at_s,
                (double)o->max_crush_m, (double)o->t_max_crush_s, (double)o->asi);
         CHECK(fabs(o->at_s - at_want[i]) < 0.5e-4, "prediction %d at %g s (want %g)", i, (double)o->at_s, at_want[i]);
-        CHECK(fabs(o->max_crush_m - tr.cm) < 0.005 * tr.cm, "prediction %d crush %g vs truth %g (0.5%%)", i, (double)o->max_crush_m, tr.cm);
-        CHECK(fabs(o->t_max_crush_s - tr.tm) < 0.0005, "prediction %d time %g vs truth %g (0.5 ms)", i, (double)o->t_max_crush_s, tr.tm);
-        CHECK(fabs(o->asi - tr.asi) < 0.01 * tr.asi, "prediction %d ASI %g vs truth %g (1%%)", i, (double)o->asi, tr.asi);
+        CHECK(fabs(o->max_crush_m - tr.cm) < 0.005 * tr.cm, "prediction %d crush %g vs truth %g (0.5%%)", i,
+              (double)o->max_crush_m, tr.cm);
+        CHECK(fabs(o->t_max_crush_s - tr.tm) < 0.0005, "prediction %d time %g vs truth %g (0.5 ms)", i,
+              (double)o->t_max_crush_s, tr.tm);
+        CHECK(fabs(o->asi - tr.asi) < 0.01 * tr.asi, "prediction %d ASI %g vs truth %g (1%%)", i,
+              (double)o->asi, tr.asi);
     }
-    /* the schedule: the first at the first grid point after the trigger
-     * (sample 15: 2 ms), then every 5 ms after contact unless one is still
-     * running; each reported one is a forecast, the first at or after its time */
+}
+
+/* The schedule: the first forecast at the first grid point after the trigger
+ * (sample 15: 2 ms), then every 5 ms after contact unless one is still
+ * running; each reported one is a forecast, the first at or after its time
+ * (against the schedule's arithmetic by hand). */
+static void forecasts_every_5ms_from_the_trigger(void)
+{
+    const run_t *u = car_1500();
+    const predict_result_t *fc = u->fc;
+    int n_fc = u->n_fc;
     CHECK(n_fc >= 4 && fabs(fc[0].at_s - 0.002) < 0.5e-4, "first forecast at the trigger's grid point (%g s, %d made)",
           n_fc ? (double)fc[0].at_s : -1.0, n_fc);
-    CHECK(predict_made(&p) == (uint32_t)n_fc, "forecast count %u", (unsigned)predict_made(&p));
+    CHECK(predict_made(&u->p) == (uint32_t)n_fc, "forecast count %u", (unsigned)predict_made(&u->p));
     for (int i = 1; i < n_fc; i++) {
         double t = (double)fc[i].at_s, due = (floor((double)fc[i - 1].at_s * 200 + 1e-3) + 1) / 200;
         CHECK(t >= due - 0.5e-4, "forecast %d at %g s: not before its due time %g s", i, t, due);
     }
-    for (int i = 0; i < n; i++) {
+    for (int i = 0; i < u->n; i++) {
         int f = 0;
         while (f < n_fc && fc[f].at_s + 0.5e-4 < at_want[i]) f++;
-        CHECK(f < n_fc && memcmp(&fc[f], predict_get(&p, i), sizeof fc[f]) == 0,
+        CHECK(f < n_fc && memcmp(&fc[f], predict_get(&u->p, i), sizeof fc[f]) == 0,
               "reported %d is the first forecast at or after %g s", i, at_want[i]);
     }
-    CHECK(memcmp(predict_latest(&p), &fc[n_fc - 1], sizeof fc[0]) == 0, "latest = the last forecast");
-    CHECK(fc[n_fc - 1].at_s < tr.tm + 0.0055, "no forecast long after the measured peak (last at %g s)", (double)fc[n_fc - 1].at_s);
-    for (int i = 0; i < n_fc; i++) {
+    CHECK(memcmp(predict_latest(&u->p), &fc[n_fc - 1], sizeof fc[0]) == 0, "latest = the last forecast");
+    CHECK(fc[n_fc - 1].at_s < u->tr.tm + 0.0055, "no forecast long after the measured peak (last at %g s)",
+          (double)fc[n_fc - 1].at_s);
+}
+
+/* Every forecast, not only the reported ones, is within the step error of the truth. */
+static void every_forecast_within_step_error_of_truth(void)
+{
+    const run_t *u = car_1500();
+    const predict_result_t *fc = u->fc;
+    const outcome_t tr = u->tr;
+    for (int i = 0; i < u->n_fc; i++) {
         printf("  forecast %2d at %.4f s: crush %.4f m at %.4f s, ASI %.4f\n", i, (double)fc[i].at_s,
                (double)fc[i].max_crush_m, (double)fc[i].t_max_crush_s, (double)fc[i].asi);
         CHECK(fabs(fc[i].max_crush_m - tr.cm) < 0.005 * tr.cm && fabs(fc[i].asi - tr.asi) < 0.01 * tr.asi,
               "forecast %d at %g s: crush %g, ASI %g (truth %g, %g)", i, (double)fc[i].at_s,
               (double)fc[i].max_crush_m, (double)fc[i].asi, tr.cm, tr.asi);
     }
-    CHECK(p.spt == 4, "one element: %d model steps per tick (PREDICT_WORK / 1)", (int)p.spt);
-    CHECK(steps <= p.spt + 1e-2, "at most %d model steps per tick (%g)", (int)p.spt, steps);
+}
 
-    /* a trigger after the first due time: the first prediction starts at the
-     * first grid point after it, the rest on schedule */
-    predict_init(&p, &m, (cs_real)V0, FS);
-    n = feed(&p, 123, &steps);
-    CHECK(n == PREDICT_MAX, "late trigger: three predictions (%d)", n);
-    if (n > 0) CHECK(fabs(predict_get(&p, 0)->at_s - 0.013) < 0.5e-4, "late trigger: first at 13 ms (%g)", (double)predict_get(&p, 0)->at_s);
-    if (n > 0) CHECK(fabs(predict_get(&p, 0)->max_crush_m - tr.cm) < 0.005 * tr.cm, "late trigger: crush");
+/* Bounded work: one element costs PREDICT_WORK model steps per tick, never more
+ * (measured from the forecast state's own clock). */
+static void one_element_at_most_4_steps_per_tick(void)
+{
+    const run_t *u = car_1500();
+    CHECK(u->p.spt == 4, "one element: %d model steps per tick (PREDICT_WORK / 1)", (int)u->p.spt);
+    CHECK(u->steps <= u->p.spt + 1e-2, "at most %d model steps per tick (%g)", (int)u->p.spt, u->steps);
+}
 
-    /* a softer car: the window ring wraps many times before the pulse ends */
-    model_pwl(&m, 4000);
-    truth(&m, 100);
-    tr = outcome();
-    predict_init(&p, &m, (cs_real)V0, FS);
-    n = feed(&p, 15, &steps);
-    CHECK(n == PREDICT_MAX && tr.tm > 0.08, "heavy car: three predictions, late peak (%g s)", tr.tm);
-    for (int i = 0; i < n; i++) {
-        const predict_result_t *o = predict_get(&p, i);
-        CHECK(fabs(o->max_crush_m - tr.cm) < 0.005 * tr.cm, "heavy %d crush %g vs %g", i, (double)o->max_crush_m, tr.cm);
+/* A trigger after the first due time: the first prediction starts at the
+ * first grid point after it (13 ms), the rest on schedule, on the truth. */
+static void late_trigger_starts_at_its_grid_point(void)
+{
+    static run_t u;
+    model_pwl(&u.m, 1500);
+    run(&u, &u.m, 123);
+    const outcome_t tr = u.tr;
+    CHECK(u.n == PREDICT_MAX, "late trigger: three predictions (%d)", u.n);
+    if (u.n > 0) CHECK(fabs(predict_get(&u.p, 0)->at_s - 0.013) < 0.5e-4, "late trigger: first at 13 ms (%g)",
+                       (double)predict_get(&u.p, 0)->at_s);
+    if (u.n > 0) CHECK(fabs(predict_get(&u.p, 0)->max_crush_m - tr.cm) < 0.005 * tr.cm, "late trigger: crush");
+}
+
+/* A softer (heavier) car: the window ring wraps many times before the pulse
+ * ends, and the predictions stay on the truth. */
+static void ring_wraps_on_a_long_pulse(void)
+{
+    static run_t u;
+    model_pwl(&u.m, 4000);
+    run(&u, &u.m, 15);
+    const outcome_t tr = u.tr;
+    CHECK(u.n == PREDICT_MAX && tr.tm > 0.08, "heavy car: three predictions, late peak (%g s)", tr.tm);
+    for (int i = 0; i < u.n; i++) {
+        const predict_result_t *o = predict_get(&u.p, i);
+        CHECK(fabs(o->max_crush_m - tr.cm) < 0.005 * tr.cm, "heavy %d crush %g vs %g", i,
+              (double)o->max_crush_m, tr.cm);
         CHECK(fabs(o->asi - tr.asi) < 0.01 * tr.asi, "heavy %d ASI %g vs %g", i, (double)o->asi, tr.asi);
     }
+}
 
-    /* convergence with a wrong model (a logger's model is never the car):
-     * the pulse of the 1500 kg car predicted with the same front on an
-     * 1800 kg mass (+20 % energy). The measured state takes over as the
-     * crash unfolds: the error must shrink from the forecast at the trigger
-     * (measured 8.5 %; sqrt(1.2) - 1 = 9.5 % for a linear front) to the last one,
-     * started just before the measured peak (within the 0.5 % step error),
-     * and the reported ones must be ordered the same way. */
-    model_pwl(&m, 1500);
-    truth(&m, 100);
-    tr = outcome();
-    model_pwl(&m, 1800);
-    predict_init(&p, &m, (cs_real)V0, FS);
-    n = feed(&p, 15, &steps);
-    CHECK(n == PREDICT_MAX && n_fc >= 4, "wrong model: %d reported, %d forecasts", n, n_fc);
-    if (n_fc >= 4) {
-        double e0 = fabs(fc[0].max_crush_m - tr.cm) / tr.cm, el = fabs(fc[n_fc - 1].max_crush_m - tr.cm) / tr.cm;
-        for (int i = 0; i < n_fc; i++)
-            printf("  wrong model: forecast %2d at %.4f s: crush %.4f m (truth %.4f, %+.2f %%), ASI %.4f (truth %.4f)\n", i,
-                   (double)fc[i].at_s, (double)fc[i].max_crush_m, tr.cm, 100 * ((double)fc[i].max_crush_m - tr.cm) / tr.cm,
-                   (double)fc[i].asi, tr.asi);
-        CHECK(fabs(fc[0].at_s - 0.002) < 0.5e-4 && e0 > 0.05, "wrong model: the forecast at the trigger is off (%.3f)", e0);
-        CHECK(el < 0.005, "wrong model: the last forecast (at %g s) converged: %.4f", (double)fc[n_fc - 1].at_s, el);
-        for (int i = 1; i < n_fc; i++) {
-            double e = fabs(fc[i].max_crush_m - tr.cm) / tr.cm, ep = fabs(fc[i - 1].max_crush_m - tr.cm) / tr.cm;
-            CHECK(e < ep || e < 0.005, "wrong model: forecast %d error %.4f not above the previous %.4f", i, e, ep);
-        }
-        double er[PREDICT_MAX];
-        for (int i = 0; i < n; i++) er[i] = fabs(predict_get(&p, i)->max_crush_m - tr.cm) / tr.cm;
-        CHECK(er[0] < e0 && er[1] < er[0] && er[2] < er[1], "wrong model: reported errors shrink (%.4f %.4f %.4f %.4f)",
-              e0, er[0], er[1], er[2]);
+/* Convergence with a wrong model (a logger's model is never the car):
+ * the pulse of the 1500 kg car predicted with the same front on an
+ * 1800 kg mass (+20 % energy). The measured state takes over as the
+ * crash unfolds: the error must shrink from the forecast at the trigger
+ * (measured 8.5 %; sqrt(1.2) - 1 = 9.5 % for a linear front) to the last one,
+ * started just before the measured peak (within the 0.5 % step error),
+ * and the reported ones must be ordered the same way. */
+static void wrong_model_converges_on_the_measured_state(void)
+{
+    static run_t u;
+    lpm_model_t car;
+    model_pwl(&car, 1500);
+    model_pwl(&u.m, 1800);
+    run(&u, &car, 15);
+    const predict_result_t *fc = u.fc;
+    const outcome_t tr = u.tr;
+    int n_fc = u.n_fc;
+    CHECK(u.n == PREDICT_MAX && n_fc >= 4, "wrong model: %d reported, %d forecasts", u.n, n_fc);
+    if (n_fc < 4) return;
+    double e0 = fabs(fc[0].max_crush_m - tr.cm) / tr.cm, el = fabs(fc[n_fc - 1].max_crush_m - tr.cm) / tr.cm;
+    for (int i = 0; i < n_fc; i++)
+        printf("  wrong model: forecast %2d at %.4f s: crush %.4f m (truth %.4f, %+.2f %%), "
+               "ASI %.4f (truth %.4f)\n", i,
+               (double)fc[i].at_s, (double)fc[i].max_crush_m, tr.cm, 100 * ((double)fc[i].max_crush_m - tr.cm) / tr.cm,
+               (double)fc[i].asi, tr.asi);
+    CHECK(fabs(fc[0].at_s - 0.002) < 0.5e-4 && e0 > 0.05, "wrong model: the forecast at the trigger is off (%.3f)",
+          e0);
+    CHECK(el < 0.005, "wrong model: the last forecast (at %g s) converged: %.4f", (double)fc[n_fc - 1].at_s, el);
+    for (int i = 1; i < n_fc; i++) {
+        double e = fabs(fc[i].max_crush_m - tr.cm) / tr.cm, ep = fabs(fc[i - 1].max_crush_m - tr.cm) / tr.cm;
+        CHECK(e < ep || e < 0.005, "wrong model: forecast %d error %.4f not above the previous %.4f", i, e, ep);
     }
+    double er[PREDICT_MAX];
+    for (int i = 0; i < u.n; i++) er[i] = fabs(predict_get(&u.p, i)->max_crush_m - tr.cm) / tr.cm;
+    CHECK(er[0] < e0 && er[1] < er[0] && er[2] < er[1], "wrong model: reported errors shrink (%.4f %.4f %.4f %.4f)",
+          e0, er[0], er[1], er[2]);
+}
 
-    /* two elements (an engine mass of 200 kg on a stiff mount behind the
-     * vehicle): half the steps per tick, and the forecast still completes.
-     * The vehicle's state is measured, the mount's deflection and the engine's
-     * own velocity are not (they start equal to the vehicle's): the 16 Hz
-     * mount oscillation is then missed, its phase at the start decides the
-     * sign: measured +12 % at the trigger to -11 % at 27 ms, so 13 %; a
-     * forecast started at the measured peak has it exactly (0.5 %). */
-    model_pwl(&m, 1300);
-    m.n_mass = 2; m.n_elem = 2; m.mass_kg[1] = 200;
-    lpm_elem_t *mount = &m.elem[1];
+/* The 1300 kg car with an engine mass of 200 kg on a stiff mount behind it. */
+static void model_engine_on_mount(lpm_model_t *m)
+{
+    model_pwl(m, 1300);
+    m->n_mass = 2; m->n_elem = 2; m->mass_kg[1] = 200;
+    lpm_elem_t *mount = &m->elem[1];
     memset(mount, 0, sizeof *mount);
     mount->a = 1; mount->b = 0; mount->law = LPM_PWL;
     lpm_pwl_const(&mount->k, (cs_real)2e6);
     lpm_pwl_const(&mount->c, (cs_real)4e3);
-    truth(&m, 100);
-    tr = outcome();
-    predict_init(&p, &m, (cs_real)V0, FS);
-    CHECK(p.spt == 2, "two elements: %d model steps per tick (PREDICT_WORK / 2)", (int)p.spt);
-    n = feed(&p, 15, &steps);
-    CHECK(n == PREDICT_MAX, "two elements: three predictions (%d)", n);
-    CHECK(steps <= p.spt + 1e-2, "two elements: at most %d model steps per tick (%g)", (int)p.spt, steps);
+}
+
+/* Two elements (the engine on its mount): half the steps per tick, and the
+ * forecast still completes. The vehicle's state is measured, the mount's
+ * deflection and the engine's own velocity are not (they start equal to the
+ * vehicle's): the 16 Hz mount oscillation is then missed, its phase at the
+ * start decides the sign: measured +12 % at the trigger to -11 % at 27 ms,
+ * so 13 %; a forecast started at the measured peak has it exactly (0.5 %). */
+static void two_elements_half_the_steps_and_last_forecast_exact(void)
+{
+    static run_t u;
+    model_engine_on_mount(&u.m);
+    truth(&u.m, 100);
+    u.tr = outcome();
+    predict_init(&u.p, &u.m, (cs_real)V0, FS);
+    CHECK(u.p.spt == 2, "two elements: %d model steps per tick (PREDICT_WORK / 2)", (int)u.p.spt);
+    feed(&u, 15);
+    const predict_result_t *fc = u.fc;
+    const outcome_t tr = u.tr;
+    int n_fc = u.n_fc;
+    CHECK(u.n == PREDICT_MAX, "two elements: three predictions (%d)", u.n);
+    CHECK(u.steps <= u.p.spt + 1e-2, "two elements: at most %d model steps per tick (%g)", (int)u.p.spt, u.steps);
     for (int i = 0; i < n_fc; i++)
-        printf("  two elements: forecast %2d at %.4f s: crush %.4f m (truth %.4f) at %.4f s, ASI %.4f (truth %.4f)\n", i,
-               (double)fc[i].at_s, (double)fc[i].max_crush_m, tr.cm, (double)fc[i].t_max_crush_s, (double)fc[i].asi, tr.asi);
+        printf("  two elements: forecast %2d at %.4f s: crush %.4f m (truth %.4f) at %.4f s, "
+               "ASI %.4f (truth %.4f)\n", i,
+               (double)fc[i].at_s, (double)fc[i].max_crush_m, tr.cm, (double)fc[i].t_max_crush_s, (double)fc[i].asi,
+               tr.asi);
     for (int i = 0; i < n_fc; i++)
         CHECK(fabs(fc[i].max_crush_m - tr.cm) < 0.13 * tr.cm, "two elements, forecast %d: crush %g vs %g (13%%)",
               i, (double)fc[i].max_crush_m, tr.cm);
-    CHECK(n_fc > 0 && fabs(fc[n_fc - 1].max_crush_m - tr.cm) < 0.005 * tr.cm, "two elements: the last forecast has the crush");
-    /* at 1 kHz the grid is one sample: a forecast must advance at least one
-     * grid interval per tick to outrun the history it reads */
+    CHECK(n_fc > 0 && fabs(fc[n_fc - 1].max_crush_m - tr.cm) < 0.005 * tr.cm,
+          "two elements: the last forecast has the crush");
+}
+
+/* At 1 kHz the grid is one sample: a forecast must advance at least one
+ * grid interval per tick to outrun the history it reads (PREDICT_SUBSTEPS). */
+static void slow_rate_keeps_ahead_of_its_history(void)
+{
+    lpm_model_t m;
+    predict_t p;
+    model_engine_on_mount(&m);
     m.n_elem = 8;
     predict_init(&p, &m, (cs_real)V0, 10000.0);
     CHECK(p.spt == 1, "eight elements at 10 kHz: 1 step per tick (%d)", (int)p.spt);
     predict_init(&p, &m, (cs_real)V0, 1000.0);
     CHECK(p.spt == PREDICT_SUBSTEPS, "eight elements at 1 kHz: %d steps per tick (%d)", PREDICT_SUBSTEPS, (int)p.spt);
-    m.n_elem = 2;
+}
 
-    /* off: no model, unknown speed, rate beyond the window ring */
+/* Off: no model, unknown speed, a rate beyond the window ring (PREDICT_WIN_MAX). */
+static void off_without_model_speed_or_ring(void)
+{
+    lpm_model_t m;
+    predict_t p;
+    model_engine_on_mount(&m);
     CHECK(predict_init(&p, NULL, (cs_real)V0, FS) == 0 && p.m == NULL, "no model: off");
     CHECK(predict_init(&p, &m, 0, FS) == -1 && p.m == NULL, "v0 unknown: off");
-    CHECK(predict_init(&p, &m, (cs_real)V0, 1400.0) == -1 && p.m == NULL, "1.4 kHz: 70 one-sample intervals > ring: off");
+    CHECK(predict_init(&p, &m, (cs_real)V0, 1400.0) == -1 && p.m == NULL,
+          "1.4 kHz: 70 one-sample intervals > ring: off");
+}
+
+int main(void)
+{
+    truth_is_a_plausible_crash();
+    grid_is_1ms_and_window_50_intervals();
+    reported_within_step_error_of_truth();
+    forecasts_every_5ms_from_the_trigger();
+    every_forecast_within_step_error_of_truth();
+    one_element_at_most_4_steps_per_tick();
+    late_trigger_starts_at_its_grid_point();
+    ring_wraps_on_a_long_pulse();
+    wrong_model_converges_on_the_measured_state();
+    two_elements_half_the_steps_and_last_forecast_exact();
+    slow_rate_keeps_ahead_of_its_history();
+    off_without_model_speed_or_ring();
     return check_done("test_predict");
 }

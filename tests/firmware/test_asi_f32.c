@@ -17,15 +17,23 @@ static float noise(void)   /* uniform in [-1, 1) */
     return (float)(int32_t)rng * (1.0f / 2147483648.0f);
 }
 
-int main(void)
+enum { N = 500 };
+static asi_t w;                /* one window through every case, in order */
+static const long total = 36000000L;   /* one hour at 10 kHz */
+
+/* At 10 kHz the 50 ms window holds 500 samples. */
+static void window_is_500_samples_at_10khz(void)
 {
-    enum { N = 500 };
-    static asi_t w;
-    static float hist[3][N];   /* the last window, for the brute-force sum */
     CHECK(asi_init(&w, FS) == 0 && w.n == N, "window of 500 samples");
+}
+
+/* One hour of noise on offsets: the window's sums equal the brute-force
+ * integer sums of the quantised window at every millionth sample (exact). */
+static void an_hour_of_noise_leaves_the_sums_exact(void)
+{
+    static float hist[3][N];   /* the last window, for the brute-force sum */
     const float off[3] = {0.37f, -0.21f, 1.0f};   /* sensor offsets; z sees gravity */
     const float amp[3] = {2.0f, 1.5f, 0.8f};
-    const long total = 36000000L;                 /* one hour at 10 kHz */
     float naive = 0;                              /* float running sum of x, for show */
     long mismatches = 0;
     for (long i = 0; i < total; i++) {
@@ -53,12 +61,22 @@ int main(void)
         want += hist[0][j];
     printf("after 1 h: float running sum off by %.3g g*samples, integer window exact\n",
            fabs((double)naive - want));
+}
 
+/* After the hour, a window of zeros sums to exactly 0. */
+static void emptied_window_sums_to_exactly_zero(void)
+{
     cs_real z[3] = {0, 0, 0};
     for (int i = 0; i < N; i++)
         asi_step(&w, z);
     CHECK(w.sum[0] == 0 && w.sum[1] == 0 && w.sum[2] == 0 && asi_now(&w) == 0,
           "window of zeros sums to exactly 0 after an hour");
+}
+
+/* After the hour, 20 g for 100 ms gives exactly 20/12, as in a fresh
+ * window, at the first full window. */
+static void pulse_after_an_hour_gives_exactly_20_over_12(void)
+{
     asi_reset_max(&w);
     for (int i = 0; i < 1000; i++) {
         cs_real a[3] = {20, 0, 0};
@@ -67,5 +85,13 @@ int main(void)
     CHECK(asi_max(&w) == 20.0f / 12.0f, "20 g for 100 ms after an hour: exactly 20/12 (got %.9g)",
           (double)asi_max(&w));
     CHECK(w.max_index == (uint64_t)total + N + N - 1, "max at the first full window");
+}
+
+int main(void)
+{
+    window_is_500_samples_at_10khz();
+    an_hour_of_noise_leaves_the_sums_exact();
+    emptied_window_sums_to_exactly_zero();
+    pulse_after_an_hour_gives_exactly_20_over_12();
     return check_done("test_asi_f32");
 }

@@ -28,10 +28,13 @@ static int same(const char *f, double v)
     return 1;
 }
 
-int main(void)
+static const char *ffmt[] = { "%.9g", "%.0f", "%.1f", "%.2f", "%.3f", "%4.0f", "%+.4f", "%+.9g", "%08.2f", "% .1f" };
+enum { NF = sizeof ffmt / sizeof *ffmt };
+
+/* Floats from random bit patterns (the whole exponent range) print as libc
+ * does in every float conversion report.c uses (fixed ones below 1e7). */
+static void random_floats_print_as_libc(void)
 {
-    static const char *ffmt[] = { "%.9g", "%.0f", "%.1f", "%.2f", "%.3f", "%4.0f", "%+.4f", "%+.9g", "%08.2f", "% .1f" };
-    enum { NF = sizeof ffmt / sizeof *ffmt };
     int bad = 0, n = 0;
     for (int i = 0; i < 100000; i++) {
         uint32_t u = (uint32_t)next();
@@ -44,7 +47,13 @@ int main(void)
             for (int j = 1; j < NF; j++) bad += !same(ffmt[j], (double)f);
     }
     CHECK(bad == 0, "random floats: %d mismatches in %d", bad, n);
-    bad = 0;
+}
+
+/* Halfway cases (k + 1/8 at 2^21..: ten significant digits, the tenth a 5)
+ * round half to even as libc does. */
+static void halfway_cases_round_half_even_as_libc(void)
+{
+    int bad = 0;
     for (uint32_t k = 1u << 21; k < (1u << 21) + 20000; k++) {
         bad += !same("%.9g", (double)k + 0.125);
         bad += !same("%.9g", (double)k + 0.375);
@@ -52,7 +61,13 @@ int main(void)
         bad += !same("%.2f", (double)(k >> 8) + 0.125);
     }
     CHECK(bad == 0, "halfway cases: %d mismatches", bad);
-    bad = 0;
+}
+
+/* Doubles from random bit patterns and special values (zeros, infinities,
+ * the smallest subnormal, 9.999999995 on a digit boundary) print as libc does. */
+static void random_doubles_and_special_values_print_as_libc(void)
+{
+    int bad = 0;
     for (int i = 0; i < 20000; i++) {
         uint64_t u = next();
         double d;
@@ -65,12 +80,35 @@ int main(void)
     for (unsigned i = 0; i < sizeof special / sizeof *special; i++)
         for (int j = 0; j < NF; j++) bad += !same(ffmt[j], special[i]);
     CHECK(bad == 0, "random doubles and special values: %d mismatches", bad);
+}
+
+/* Integers, characters, strings, padding and %% print as libc does. */
+static void integers_and_strings_print_as_libc(void)
+{
     char a[128], b[128];
-    snprintf(a, sizeof a, "%s|%c|%u|%lu|%04x|%d|%d|%%|%6s|%+d", "ab", 'x', 4000000000u, 123456789ul, 0xbeu, -17, 0, "q", 5);
-    fmt_snprintf(b, sizeof b, "%s|%c|%u|%lu|%04x|%d|%d|%%|%6s|%+d", "ab", 'x', 4000000000u, 123456789ul, 0xbeu, -17, 0, "q", 5);
+    snprintf(a, sizeof a, "%s|%c|%u|%lu|%04x|%d|%d|%%|%6s|%+d", "ab", 'x', 4000000000u, 123456789ul, 0xbeu, -17, 0,
+             "q", 5);
+    fmt_snprintf(b, sizeof b, "%s|%c|%u|%lu|%04x|%d|%d|%%|%6s|%+d", "ab", 'x', 4000000000u, 123456789ul, 0xbeu, -17,
+                 0, "q", 5);
     CHECK(strcmp(a, b) == 0, "integers and strings: libc \"%s\", fmt \"%s\"", a, b);
+}
+
+/* A truncated output returns the full length, as C99's snprintf; an
+ * unsupported conversion shows as <?>. */
+static void truncation_and_unsupported_conversions(void)
+{
+    char b[128];
     CHECK(fmt_snprintf(b, 4, "%s", "abcdef") == 6 && strcmp(b, "abc") == 0, "truncation returns the full length");
     fmt_snprintf(b, sizeof b, "%q");
     CHECK(strcmp(b, "<?>") == 0, "unsupported conversion shows");
+}
+
+int main(void)
+{
+    random_floats_print_as_libc();
+    halfway_cases_round_half_even_as_libc();
+    random_doubles_and_special_values_print_as_libc();
+    integers_and_strings_print_as_libc();
+    truncation_and_unsupported_conversions();
     return check_done("test_target_fmt");
 }

@@ -4,8 +4,12 @@
 #   make sanitize   rebuild everything with clang -fsanitize=address,undefined
 #                   -fno-sanitize-recover=all into build/san/ (build/ is left
 #                   alone) and run `make test` against it (tests/fuzz/sanitize.sh)
-#   make fuzz       run each harness for FUZZ_SECONDS (60) s, one at a time,
-#                   on the seed corpus tests/fuzz/corpus/NAME/ (new inputs go
+#   make fuzz       run each parser's harness to FUZZ_RUNS (1000000)
+#                   executions and the logger's to FUZZ_LOGGER_RUNS (10000:
+#                   each of its inputs drives the whole logger over up to
+#                   50000 samples, 20-50 executions a second), one at a time
+#                   (at most FUZZ_SECONDS, 1800, each: a harness cut short of
+#                   its runs fails), on the seed corpus tests/fuzz/corpus/NAME/ (new inputs go
 #                   to build/fuzz/corpus/NAME/, crashes to build/fuzz/)
 #
 # The sanitized tree is built by the ordinary rules: the Makefile runs in a
@@ -17,7 +21,9 @@
 SAN_CC    ?= clang
 SAN_FLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
 FUZZ_FLAGS := $(SAN_FLAGS) -fsanitize=fuzzer-no-link
-FUZZ_SECONDS ?= 60
+FUZZ_RUNS ?= 1000000
+FUZZ_LOGGER_RUNS ?= 10000
+FUZZ_SECONDS ?= 1800
 FUZZ_NAMES := $(patsubst tests/fuzz/fuzz_%.c,%,$(filter-out tests/fuzz/fuzz_main.c,$(wildcard tests/fuzz/fuzz_*.c)))
 # every harness on the double build; the logger also on the float build (the target's arithmetic)
 FUZZ_BINS  := $(foreach f,$(FUZZ_NAMES),$(BUILD)/fuzz/fuzz_$(f)) $(BUILD)/fuzz/fuzz_logger_f32
@@ -64,14 +70,16 @@ fuzz: fuzz-build
 	@bad=0; for f in $(FUZZ_BINS); do \
 	    n=$$(basename $$f); c=$$(echo $$n | sed 's/^fuzz_//; s/_f32$$//'); \
 	    mkdir -p $(BUILD)/fuzz/corpus/$$n; \
-	    $$f -max_total_time=$(FUZZ_SECONDS) -max_len=16384 -rss_limit_mb=1024 -malloc_limit_mb=512 -print_final_stats=1 \
+	    t0=$$(date +%s); want=$(FUZZ_RUNS); case $$n in fuzz_logger*) want=$(FUZZ_LOGGER_RUNS) ;; esac; \
+	    $$f -runs=$$want -max_total_time=$(FUZZ_SECONDS) -max_len=16384 -rss_limit_mb=1024 -malloc_limit_mb=512 -print_final_stats=1 \
 	        -artifact_prefix=$(BUILD)/fuzz/$$n- $(BUILD)/fuzz/corpus/$$n tests/fuzz/corpus/$$c >$(BUILD)/fuzz/$$n.log 2>&1; \
-	    rc=$$?; \
-	    echo "$$n: $(FUZZ_SECONDS) s, $$(sed -n 's/^stat::number_of_executed_units: *//p' $(BUILD)/fuzz/$$n.log) runs, $$(grep -o 'cov: [0-9]*' $(BUILD)/fuzz/$$n.log | tail -1) edges, corpus $$(ls $(BUILD)/fuzz/corpus/$$n | wc -l)"; \
+	    rc=$$?; runs=$$(sed -n 's/^stat::number_of_executed_units: *//p' $(BUILD)/fuzz/$$n.log); \
+	    [ "$${runs:-0}" -ge $$want ] || { echo "$$n: cut short at $${runs:-0} of $$want runs"; rc=1; }; \
+	    echo "$$n: $$runs runs in $$(( $$(date +%s) - t0 )) s, $$(grep -o 'cov: [0-9]*' $(BUILD)/fuzz/$$n.log | tail -1) edges, corpus $$(ls $(BUILD)/fuzz/corpus/$$n | wc -l)"; \
 	    if [ $$rc -ne 0 ]; then bad=$$((bad + 1)); grep -E "ERROR|runtime error|invariant failed|Test unit written" $(BUILD)/fuzz/$$n.log | head -5; fi; \
 	done; \
 	if [ $$bad -ne 0 ]; then echo "fuzz: $$bad harness(es) found a failure (inputs in $(BUILD)/fuzz/)"; exit 1; fi; \
-	echo "fuzz: every harness ran $(FUZZ_SECONDS) s without a finding"
+	echo "fuzz: every harness ran its executions without a finding"
 
 # The same harnesses without libFuzzer, for `make test` (tests/fuzz/fuzz_test.sh):
 # tests/fuzz/fuzz_main.c replays the committed corpus and a bounded number of

@@ -18,5 +18,6 @@ typedef float cs_real;
 #endif
 
 #define CS_G 9.80665 /* standard gravity, m/s^2 (SAE J211 / EN 1317 "g") */
+#define CS_KMH_PER_MS 3.6 /* km/h in one m/s: v_kmh = v_ms * CS_KMH_PER_MS */
 
 #endif

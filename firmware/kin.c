@@ -1,7 +1,6 @@
 /* kin.c - impact onset, delta-V, displacement and crush (see kin.h). */
 #include "kin.h"
 
-#define KMH_PER_MS KIN_KMH_PER_MS
 
 static uint32_t samples(double fs_hz, double s)
 {
@@ -211,8 +210,8 @@ void kin_separation(kin_t *k, cs_real t, cs_real dv, cs_real close, int quiet)
         dv = k->dv_run;
         close = k->close_run;
     }
-    r->delta_v_kmh = cs_fabs(dv) * KMH_PER_MS;
-    r->rebound_kmh = r->crush_known ? close * KMH_PER_MS : (cs_real)0;
+    r->delta_v_kmh = cs_fabs(dv) * KIN_KMH_PER_MS;
+    r->rebound_kmh = r->crush_known ? close * KIN_KMH_PER_MS : (cs_real)0;
 }
 
 int kin_step_full(kin_t *k, cs_real a)

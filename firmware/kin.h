@@ -222,7 +222,7 @@ static inline cs_real kin_crush_from_contact(const kin_result_t *r, cs_real v0_m
 
 /* ---- inline implementation ----------------------------------------------- */
 
-#define KIN_KMH_PER_MS ((cs_real)3.6)
+#define KIN_KMH_PER_MS ((cs_real)CS_KMH_PER_MS)
 
 int kin_step_full(kin_t *k, cs_real a_g);   /* any sample (kin.c) */
 void kin_separation(kin_t *k, cs_real t, cs_real dv, cs_real close, int quiet);   /* kin.c */

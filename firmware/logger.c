@@ -1,4 +1,5 @@
 /* logger.c - the logger state machine (see logger.h). */
+#include "cs_real.h"
 #include "logger_rec.h"
 #include "logger_in.h"
 #include <float.h>
@@ -260,7 +261,7 @@ static void start_event(logger_t *lg)
     r->triggered = 1;
     r->rate_hz = lg->cfg.rate_hz;
     r->axes = lg->cfg.axes;
-    r->v0_kmh = lg->cfg.v0_ms * (cs_real)3.6;
+    r->v0_kmh = lg->cfg.v0_ms * (cs_real)CS_KMH_PER_MS;
     r->delay_s = lg->delay_s;
     r->pulse_decim = lg->pulse_decim;
     r->onset_index = k->onset_index;
@@ -636,7 +637,7 @@ void logger_report_idle(const logger_t *lg, logger_report_t *r)
     *r = none;
     r->rate_hz = lg->cfg.rate_hz;
     r->axes = lg->cfg.axes;
-    r->v0_kmh = lg->cfg.v0_ms * (cs_real)3.6;
+    r->v0_kmh = lg->cfg.v0_ms * (cs_real)CS_KMH_PER_MS;
     r->delay_s = lg->delay_s;
     r->samples = lg->kin.n;
     lin_report(lg, r);

@@ -2,6 +2,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include "cs_real.h"
 #include "report.h"
 
 typedef struct {
@@ -183,7 +184,7 @@ int report_text(char *buf, size_t n, const logger_report_t *r, const report_meta
     if (r->v0_kmh > 0) {
         put(&o, "  impact speed   %.2f km/h", (double)r->v0_kmh);
         if (m->mass_kg > 0) {
-            double v = (double)r->v0_kmh / 3.6;
+            double v = (double)r->v0_kmh / CS_KMH_PER_MS;
             put(&o, ", test mass %.0f kg, energy %.1f kJ", m->mass_kg, 0.5 * m->mass_kg * v * v / 1000.0);
         }
         put(&o, "\n");

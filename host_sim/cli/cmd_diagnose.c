@@ -261,7 +261,7 @@ int cmd_diagnose(int argc, char **argv)
     }
     if (start) {
         sm.p[0] = p.mass_kg; /* the record's mass and speed */
-        sm.p[1] = p.v0_ms * 3.6;
+        sm.p[1] = p.v0_ms * CS_KMH_PER_MS;
         p.start = &sm;
     }
     diag_result_t r;

@@ -193,10 +193,10 @@ int cmd_fit(int argc, char **argv)
             int ib = model_param_index(kind, "bullet_kg");
             if (ib >= 0 && pul[0].mass_kg > 0) o.model.p[ib] = pul[0].mass_kg;
             int ivc = model_param_index(kind, "vcal_kmh");
-            if (ivc >= 0) o.model.p[ivc] = pul[0].v0_ms * 3.6 + tv;
+            if (ivc >= 0) o.model.p[ivc] = pul[0].v0_ms * CS_KMH_PER_MS + tv;
             o.ch_sign[1] = -1;
         } else {
-            p2.v0_kmh = pul[0].v0_ms * 3.6;
+            p2.v0_kmh = pul[0].v0_ms * CS_KMH_PER_MS;
         }
         if (pulse_prepare(&pul[1], &rec[1], &p2, err, sizeof err)) {
             fprintf(stderr, "crashsim fit: %s: %s\n", files[1], err);

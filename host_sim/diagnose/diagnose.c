@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "cs_real.h"
 #include "diagnose/diagnose.h"
 #include "diagnose/ext.h"
 #include "diagnose/ext/ext_restraint_slack.h"
@@ -12,7 +13,7 @@ static double rebound_kmh(const double *v, size_t n)
 {
     double m = 0;
     for (size_t i = 0; i < n; i++) m = fmin(m, v[i]);
-    return -m * 3.6;
+    return -m * CS_KMH_PER_MS;
 }
 
 static void compare(metrics_t *out, const diag_pulse_t *p, const diag_sim_t *s)

@@ -13,6 +13,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "cs_real.h"
 #include "diagnose/diagnose.h"
 #include "diagnose/ext.h"
 #include "fit/fit.h"
@@ -70,7 +71,7 @@ int diag_pulse_make(diag_pulse_t *p, const record_t *r, double mass_kg, double v
     p->dt_s = r->dt_s;
     p->npre = i0;
     p->mass_kg = mass_kg;
-    p->v0_ms = v0_kmh / 3.6;
+    p->v0_ms = v0_kmh / CS_KMH_PER_MS;
     p->a_g = malloc(n * sizeof *p->a_g);
     p->v_ms = malloc(n * sizeof *p->v_ms);
     p->x_m = malloc(n * sizeof *p->x_m);
@@ -472,8 +473,8 @@ int diag_fit_base(model_t *m, const diag_pulse_t *p)
     if (!m->kind) return -1;
     double v0 = p->v0_ms;
     m->p[0] = p->mass_kg;
-    m->p[1] = v0 * 3.6;
-    m->p[15] = v0 * 3.6;
+    m->p[1] = v0 * CS_KMH_PER_MS;
+    m->p[15] = v0 * CS_KMH_PER_MS;
     m->p[16] = 0;
     /* equation-error starts over a knot grid, the best one per stiffness-knot
      * pair polished on the filtered objective. Not just the best few overall:

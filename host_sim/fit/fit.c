@@ -51,8 +51,8 @@ static void set_param(model_t *m, const char *name, double v)
 void fit_inputs_from_pulse(model_t *m, const pulse_t *p)
 {
     if (p->mass_kg > 0) set_param(m, "mass_kg", p->mass_kg);
-    set_param(m, "v0_kmh", p->v0_ms * 3.6);
-    set_param(m, "vcal_kmh", p->v0_ms * 3.6);
+    set_param(m, "v0_kmh", p->v0_ms * CS_KMH_PER_MS);
+    set_param(m, "vcal_kmh", p->v0_ms * CS_KMH_PER_MS);
     set_param(m, "cm_m", p->max_crush_m);
 }
 
@@ -130,7 +130,7 @@ static double simulate(ctx_t *c, const double *z, double bound, double *r)
             int q = 0, mi = mass[ch];
             double sg = c->sign[ch], wc = c->weight[ch];
             double e[3] = {wc * c->wa * (sg * s.acc[mi] / CS_G + off[ch] - p->a_g[i]),
-                           wc * c->wv * 3.6 * (sg * s.v[mi] - p->v_ms[i]),
+                           wc * c->wv * CS_KMH_PER_MS * (sg * s.v[mi] - p->v_ms[i]),
                            wc * c->wx * 100 * (sg * s.x[mi] - p->x_m[i])};
             double w[3] = {c->wa, c->wv, c->wx};
             for (int k = 0; k < 3; k++) {
@@ -181,7 +181,7 @@ void fit_param_box(const fit_opts_t *o, int i, double *lo, double *hi)
     int icm = model_param_index(k, "cm_m"), ivc = model_param_index(k, "vcal_kmh");
     *lo = q->lo, *hi = q->hi;
     if (icm >= 0 && (!strcmp(q->name, "x1_m") || !strcmp(q->name, "x2_m"))) *hi = fmin(*hi, 0.995 * o->model.p[icm]);
-    if (ivc >= 0 && (!strcmp(q->name, "v1_ms") || !strcmp(q->name, "v2_ms"))) *hi = fmin(*hi, 0.995 * o->model.p[ivc] / 3.6);
+    if (ivc >= 0 && (!strcmp(q->name, "v1_ms") || !strcmp(q->name, "v2_ms"))) *hi = fmin(*hi, 0.995 * o->model.p[ivc] / CS_KMH_PER_MS);
     if (o->lo) *lo = fmax(*lo, o->lo[i]);
     if (o->hi) *hi = fmin(*hi, o->hi[i]);
 }

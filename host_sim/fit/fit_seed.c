@@ -2,6 +2,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "cs_real.h"
 #include "fit/fit_seed.h"
 #include "lpm.h"
 #include "numeric/nnls.h"
@@ -197,7 +198,7 @@ int fit_seed_pwl(const model_t *m, const pulse_t *p, double *seeds, int max_seed
     const model_kind_t *k = m->kind;
     int ix[NKEY];
     if (find_keys(k, ix) || max_seeds < 1) return 0;
-    double cm = m->p[ix[CM]], vcal = m->p[ix[VCAL]] / 3.6, mass = m->p[ix[MASS]];
+    double cm = m->p[ix[CM]], vcal = m->p[ix[VCAL]] / CS_KMH_PER_MS, mass = m->p[ix[MASS]];
     if (!(cm > 0) || !(vcal > 0) || !(mass > 0)) return 0;
     /* Contact rows: from first crush to the end of the pulse. */
     size_t iend = (size_t)floor(p->t_sep_s / p->dt_s + 1e-9);
@@ -227,7 +228,7 @@ int fit_seed_occupant(const model_t *m, const pulse_t *veh, const pulse_t *occ, 
     if (find_keys(k, ix) || max_seeds < 1) return 0;
     for (int i = 0; i < NKEY; i++)
         if ((rx[i] = model_param_index(k, rkey[i])) < 0) return 0;
-    double cm = m->p[ix[CM]], vcal = m->p[ix[VCAL]] / 3.6, mv = m->p[ix[MASS]], mo = m->p[rx[MASS]];
+    double cm = m->p[ix[CM]], vcal = m->p[ix[VCAL]] / CS_KMH_PER_MS, mv = m->p[ix[MASS]], mo = m->p[rx[MASS]];
     if (!(cm > 0) || !(vcal > 0) || !(mv > 0) || !(mo > 0) || veh->dt_s != occ->dt_s) return 0;
     size_t n = veh->n < occ->n ? veh->n : occ->n;
     size_t iend = (size_t)floor(veh->t_sep_s / veh->dt_s + 1e-9);
@@ -297,7 +298,7 @@ int fit_seed_vtv(const model_t *m, const pulse_t *bul, const pulse_t *tgt, doubl
     }
     int it = model_param_index(k, "target_kg");
     if (it < 0 || max_seeds < 1 || bul->dt_s != tgt->dt_s) return 0;
-    double cm = m->p[ix[CM]], vcal = m->p[ix[VCAL]] / 3.6, mb = m->p[ix[MASS]], mt = m->p[it];
+    double cm = m->p[ix[CM]], vcal = m->p[ix[VCAL]] / CS_KMH_PER_MS, mb = m->p[ix[MASS]], mt = m->p[it];
     if (!(cm > 0) || !(vcal > 0) || !(mb > 0) || !(mt > 0)) return 0;
     if (sign == 0) sign = 1;
     size_t n = bul->n < tgt->n ? bul->n : tgt->n;

@@ -1,5 +1,6 @@
 /* metrics.c - curve comparison metrics (metrics.h). */
 #include <math.h>
+#include "cs_real.h"
 #include "fit/metrics.h"
 
 double metrics_rmse(const double *meas, const double *comp, size_t n)
@@ -64,7 +65,7 @@ void metrics_compare(metrics_t *out, const double *a_meas_g, const double *a_com
     double m, p, c, mean, std;
     out->rmse_accel_g = metrics_rmse(a_meas_g, a_comp_g, n);
     out->mae_accel_g = metrics_mae(a_meas_g, a_comp_g, n);
-    out->rmse_vel_kmh = v_meas_ms && v_comp_ms ? 3.6 * metrics_rmse(v_meas_ms, v_comp_ms, n) : NAN;
+    out->rmse_vel_kmh = v_meas_ms && v_comp_ms ? CS_KMH_PER_MS * metrics_rmse(v_meas_ms, v_comp_ms, n) : NAN;
     out->rmse_disp_cm = x_meas_m && x_comp_m ? 100 * metrics_rmse(x_meas_m, x_comp_m, n) : NAN;
     metrics_sprague_geers(a_meas_g, a_comp_g, n, &m, &p, &c);
     out->sg_m = 100 * m;

@@ -146,7 +146,7 @@ int pulse_prepare(pulse_t *p, const record_t *r, const pulse_opts_t *o, char *er
         noise = sqrt(noise / (double)npre) / CS_G;
     }
     char e2[64];
-    int rc = pulse_from_accel(p, y + i0, r->n - i0, r->dt_s, v0_kmh / 3.6,
+    int rc = pulse_from_accel(p, y + i0, r->n - i0, r->dt_s, v0_kmh / CS_KMH_PER_MS,
                               o->mass_kg > 0 ? o->mass_kg : r->mass_kg, cfc, e2, sizeof e2);
     free(y);
     if (rc) {

@@ -5,7 +5,6 @@
 #include "cs_real.h"
 #include "fit/world.h"
 
-#define KMH(v_ms) (3.6 * (v_ms))
 
 int fit_world(const pulse_t *p, const rec_setup_t *s, char *why, size_t n)
 {
@@ -25,7 +24,7 @@ int fit_world(const pulse_t *p, const rec_setup_t *s, char *why, size_t n)
         snprintf(why, n, "the vehicle keeps moving: %s, %.3g of its %.3g km/h left at the end (a small overlap or a "
                  "glancing impact: it slides past what it hit)",
                  stops ? "it is still going forward when the pulse is over" : "its velocity never reaches zero",
-                 KMH(v_end), KMH(v0));
+                 CS_KMH_PER_MS * (v_end), CS_KMH_PER_MS * (v0));
     else if (s && s->barrier == REC_BARRIER_DEFORMABLE)
         snprintf(why, n, "a deformable barrier: its crush is in the record's and no model here has the barrier's own "
                  "force law (the fitted crush law is the car's and the barrier's together)");

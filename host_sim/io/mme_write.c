@@ -3,6 +3,7 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
+#include "cs_real.h"
 #include "io/mme_write.h"
 #include "io/out.h"
 
@@ -48,7 +49,7 @@ static void write_test(FILE *f, const mme_test_t *t)
     kv(f, "Comments", "written by crashsim");
     kv(f, "Number of test objects", "1");
     kv(f, "Name of test object 1", "vehicle");
-    kv_num(f, "Velocity test object 1", t->v0_kmh > 0 ? t->v0_kmh / 3.6 : NAN);
+    kv_num(f, "Velocity test object 1", t->v0_kmh > 0 ? t->v0_kmh / CS_KMH_PER_MS : NAN);
     kv_num(f, "Mass test object 1", t->mass_kg > 0 ? t->mass_kg : NAN);
 }
 

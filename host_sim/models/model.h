@@ -10,6 +10,7 @@
 #ifndef MODEL_H
 #define MODEL_H
 
+#include "cs_real.h"
 #include "lpm.h"
 #include "io/limits.h"
 
@@ -115,5 +116,10 @@ int model_extrapolate_flag(double extrapolate, double v0_kmh, double vcal_kmh);
 
 /* The same for a model builder: -1 with the error message for a bad value. */
 int model_extrapolate_checked(double extrapolate, double v0_kmh, double vcal_kmh, char *err, unsigned long errlen);
+
+/* km/h to m/s as the builders convert a speed parameter: times the
+ * reciprocal of CS_KMH_PER_MS (a division rounds differently in the last
+ * bit, and the models' figures keep theirs). */
+static inline double model_kmh_to_ms(double v_kmh) { return v_kmh * (1.0 / CS_KMH_PER_MS); }
 
 #endif

@@ -3,7 +3,6 @@
  * contact (lpm LPM_POLY law). */
 #include "models/model.h"
 
-#define KMH (1.0 / 3.6)
 
 static const model_param_t params[] = {
     {"mass_kg", 1, 1e5, MP_INPUT},
@@ -27,7 +26,7 @@ static int build(const double *p, model_sys_t *sys, char *err, unsigned long err
     e->k.val[1] = (cs_real)p[2];
     e->c.val[0] = (cs_real)p[3];
     e->c.val[1] = (cs_real)p[4];
-    sys->v0_ms[0] = p[5] * KMH;
+    sys->v0_ms[0] = model_kmh_to_ms(p[5]);
     sys->mass_name[0] = "vehicle";
     sys->sensor = 0;
     return 0;

@@ -4,7 +4,6 @@
 #include "models/model.h"
 #include "models/model_msd1.h"
 
-#define KMH (1.0 / 3.6)
 
 static const model_param_t params[] = {
     {"mass_kg", 1, 1e5, MP_INPUT},
@@ -20,7 +19,7 @@ static int build(const double *p, model_sys_t *sys, char *err, unsigned long err
     sys->lpm.n_elem = 1;
     sys->lpm.mass_kg[0] = (cs_real)p[0];
     model_kelvin_elem(&sys->lpm.elem[0], 0, LPM_GROUND, p[1], p[2], LPM_COMPRESSIVE);
-    sys->v0_ms[0] = p[3] * KMH;
+    sys->v0_ms[0] = model_kmh_to_ms(p[3]);
     sys->mass_name[0] = "vehicle";
     sys->sensor = 0;
     return 0;

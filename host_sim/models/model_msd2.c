@@ -8,7 +8,6 @@
  * accelerometer sits in the passenger compartment). */
 #include "models/model.h"
 
-#define KMH (1.0 / 3.6)
 
 static const model_param_t params[] = {
     {"m1_kg", 1, 1e5, MP_INPUT},
@@ -30,7 +29,7 @@ static int build(const double *p, model_sys_t *sys, char *err, unsigned long err
     model_kelvin_elem(&sys->lpm.elem[0], 0, LPM_GROUND, p[2], p[3], LPM_COMPRESSIVE);
     /* the compartment (behind) moves into the chassis (in front) */
     model_kelvin_elem(&sys->lpm.elem[1], 1, 0, p[4], p[5], 0);
-    sys->v0_ms[0] = sys->v0_ms[1] = p[6] * KMH;
+    sys->v0_ms[0] = sys->v0_ms[1] = model_kmh_to_ms(p[6]);
     sys->mass_name[0] = "chassis";
     sys->mass_name[1] = "compartment";
     sys->sensor = 1;

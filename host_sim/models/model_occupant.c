@@ -11,7 +11,6 @@
  * Masses: 0 vehicle (the sensor), 1 occupant. */
 #include "models/model.h"
 
-#define KMH (1.0 / 3.6)
 
 static const model_param_t params[] = {
     {"mass_kg", 1, 1e5, MP_INPUT},        /* vehicle */
@@ -45,11 +44,11 @@ static int build(const double *p, model_sys_t *sys, char *err, unsigned long err
     sys->lpm.mass_kg[0] = (cs_real)p[0];
     sys->lpm.mass_kg[1] = (cs_real)p[1];
     model_kelvin_elem(str, 0, LPM_GROUND, 0, 0, LPM_COMPRESSIVE | (unsigned)ex);
-    if (model_pwl_elem(str, p + 3, p[16] * KMH, "", "vcal_kmh", err, errlen)) return -1;
+    if (model_pwl_elem(str, p + 3, model_kmh_to_ms(p[16]), "", "vcal_kmh", err, errlen)) return -1;
     model_kelvin_elem(rest, 1, 0, 0, 0, LPM_COMPRESSIVE | (unsigned)ex);
     rest->gap = (cs_real)p[17];
     if (model_pwl_elem(rest, p + 18, p[31], "r", "rvmax_ms", err, errlen)) return -1;
-    sys->v0_ms[0] = sys->v0_ms[1] = p[2] * KMH;
+    sys->v0_ms[0] = sys->v0_ms[1] = model_kmh_to_ms(p[2]);
     sys->mass_name[0] = "vehicle";
     sys->mass_name[1] = "occupant";
     sys->sensor = 0;

@@ -7,7 +7,6 @@
  * prediction); -1 (the default) = F.6 exactly when v0 != vcal. */
 #include "models/model.h"
 
-#define KMH (1.0 / 3.6)
 
 static const model_param_t params[] = {MODEL_PWLPM_PARAMS};
 
@@ -21,8 +20,8 @@ static int build(const double *p, model_sys_t *sys, char *err, unsigned long err
     sys->lpm.n_elem = 1;
     sys->lpm.mass_kg[0] = (cs_real)p[0];
     model_kelvin_elem(e, 0, LPM_GROUND, 0, 0, LPM_COMPRESSIVE | (unsigned)ex);
-    if (model_pwl_elem(e, p + 2, p[15] * KMH, "", "vcal_kmh", err, errlen)) return -1;
-    sys->v0_ms[0] = p[1] * KMH;
+    if (model_pwl_elem(e, p + 2, model_kmh_to_ms(p[15]), "", "vcal_kmh", err, errlen)) return -1;
+    sys->v0_ms[0] = model_kmh_to_ms(p[1]);
     sys->mass_name[0] = "vehicle";
     sys->sensor = 0;
     return 0;

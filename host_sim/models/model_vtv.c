@@ -19,7 +19,6 @@
 #include <stdio.h>
 #include "models/model.h"
 
-#define KMH (1.0 / 3.6)
 
 static const model_param_t params[] = {
     {"bullet_kg", 1, 1e5, MP_INPUT},
@@ -52,9 +51,9 @@ static int build(const double *p, model_sys_t *sys, char *err, unsigned long err
     sys->lpm.mass_kg[0] = (cs_real)p[0];
     sys->lpm.mass_kg[1] = (cs_real)p[1];
     model_kelvin_elem(e, 0, 1, 0, 0, LPM_COMPRESSIVE | (unsigned)ex);
-    if (model_pwl_elem(e, p + 4, p[17] * KMH, "", "vcal_kmh", err, errlen)) return -1;
-    sys->v0_ms[0] = p[2] * KMH;
-    sys->v0_ms[1] = p[3] * KMH;
+    if (model_pwl_elem(e, p + 4, model_kmh_to_ms(p[17]), "", "vcal_kmh", err, errlen)) return -1;
+    sys->v0_ms[0] = model_kmh_to_ms(p[2]);
+    sys->v0_ms[1] = model_kmh_to_ms(p[3]);
     sys->mass_name[0] = "bullet";
     sys->mass_name[1] = "target";
     sys->sensor = 0;

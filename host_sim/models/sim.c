@@ -3,11 +3,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "cs_real.h"
 #include "asi.h"
 #include "cs_config.h"
 #include "models/sim.h"
 
-#define KMH_PER_MS 3.6
 
 sim_opts_t sim_opts_default(void)
 {
@@ -152,7 +152,7 @@ int sim_run(const model_sys_t *sys, const sim_opts_t *o, sim_result_t *r, char *
                 r->mass[i].t_max_crush_s = t;
             }
             if (vel < 0) passed[i] = 1;
-            if (r->t_separation_s < 0) r->mass[i].rebound_kmh = KMH_PER_MS * vel;
+            if (r->t_separation_s < 0) r->mass[i].rebound_kmh = CS_KMH_PER_MS * vel;
         }
         r->contact_n[n] = md->n_elem ? s.force[0] : 0;
         if (r->contact_n[n] > 0) loaded = 1;

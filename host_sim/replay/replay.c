@@ -1,6 +1,7 @@
 /* replay.c - the logger over a record_t through the host HAL (see replay.h). */
 #include <stdio.h>
 #include <string.h>
+#include "cs_real.h"
 #include "replay/replay.h"
 
 /* The record read back from the store must be the report, to float precision
@@ -27,7 +28,7 @@ static int replay_feed(const record_t *r, const hal_host_feed_t *feed, const rep
 {
     static logger_t lg;   /* ~30 KB at the host's 50 kHz capacity: keep it off the stack */
     memset(out, 0, sizeof *out);
-    hal_host_opts_t ho = {.v0_ms = r->v0_kmh > 0 ? r->v0_kmh / 3.6 : 0.0, .range_g = o->range_g,
+    hal_host_opts_t ho = {.v0_ms = r->v0_kmh > 0 ? r->v0_kmh / CS_KMH_PER_MS : 0.0, .range_g = o->range_g,
                           .realtime = o->realtime, .faults = o->faults, .n_faults = o->n_faults};
     const char *file = *r->path ? r->path : r->name;
     if (r->n == 0 || hal_host_open(feed, &ho) != 0) {

@@ -1,6 +1,7 @@
 /* vs_standard.c - logger versus standard figures (see vs_standard.h). */
 #include <math.h>
 #include <string.h>
+#include "cs_real.h"
 #include "cfc.h"
 #include "io/json_out.h"
 #include "replay/vs_standard.h"
@@ -58,7 +59,7 @@ void vs_standard_print(FILE *out, const vs_result_t *v, const record_t *r, int j
     vs_row_t row[16];
     int n = build_rows(v, row);
     const logger_report_t *f = &v->fw.report;
-    double onset_crush = f->triggered && r->v0_kmh > 0.0 ? r->v0_kmh / 3.6 * (double)f->trigger_time_s : NAN;
+    double onset_crush = f->triggered && r->v0_kmh > 0.0 ? r->v0_kmh / CS_KMH_PER_MS * (double)f->trigger_time_s : NAN;
     if (json) {
         fprintf(out, "{\"source\": ");
         json_put_str(out, r->name);

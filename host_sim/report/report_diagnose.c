@@ -2,6 +2,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include "cs_real.h"
 #include "report/report_util.h"
 
 #define C_REC "#222222"
@@ -37,9 +38,9 @@ int report_diagnose(const char *dir, const rpt_id_t *id, const sev_result_t *s, 
     for (size_t i = 0; i < n; i++) {
         rb[i] = r->sim_base.a_g[i] - p->a_g[i];
         rg[i] = r->sim_aug.a_g[i] - p->a_g[i];
-        v[0][i] = p->v_ms[i] * 3.6;
-        v[1][i] = r->sim_base.v_ms[i] * 3.6;
-        v[2][i] = r->sim_aug.v_ms[i] * 3.6;
+        v[0][i] = p->v_ms[i] * CS_KMH_PER_MS;
+        v[1][i] = r->sim_base.v_ms[i] * CS_KMH_PER_MS;
+        v[2][i] = r->sim_aug.v_ms[i] * CS_KMH_PER_MS;
     }
     page_t pg;
     if (page_open(&pg, dir, "diagnose", id->source, err, errlen)) { free(buf); return -1; }

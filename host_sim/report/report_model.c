@@ -63,8 +63,8 @@ int report_fit(const char *dir, const rpt_id_t *id, const pulse_t *p, const fit_
     int im = model_param_index(res->model.kind, "mass_kg");
     double mass = im >= 0 ? res->model.p[im] : p->mass_kg;
     for (size_t i = 0; i < n; i++) {
-        vr[i] = p->v_ms[i] * 3.6;
-        v[i] *= 3.6;
+        vr[i] = p->v_ms[i] * CS_KMH_PER_MS;
+        v[i] *= CS_KMH_PER_MS;
         fm[i] = -mass * a[i] * CS_G * 1e-3;
         fr[i] = -mass * p->a_ms2[i] * 1e-3;
     }
@@ -112,7 +112,7 @@ int report_simulate(const char *dir, const char *source, const model_t *m, const
     double dt = r->dt_s * 1e3;
     for (int k = 0; k < nm; k++) {
         double *v = buf + (size_t)k * n;
-        for (size_t i = 0; i < n; i++) v[i] = r->v_ms[k][i] * 3.6;
+        for (size_t i = 0; i < n; i++) v[i] = r->v_ms[k][i] * CS_KMH_PER_MS;
         sa[k] = (svg_series_t){NULL, r->a_g[k], n, 0, dt, r->mass[k].name, colors[k], 0};
         sv[k] = (svg_series_t){NULL, v, n, 0, dt, r->mass[k].name, colors[k], 0};
         sx[k] = (svg_series_t){NULL, r->x_m[k], n, 0, dt, r->mass[k].name, colors[k], 0};

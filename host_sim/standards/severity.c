@@ -11,7 +11,6 @@
 #include "standards/j211.h"
 #include "standards/severity.h"
 
-#define KMH 3.6
 
 static const sev_fig_t unknown_fig = {NAN, "not computed"};
 
@@ -113,7 +112,7 @@ static void flail_figures(sev_result_t *s, chans_t *c, const record_t *r, size_t
 
     /* EN 1317-1 THIV/PHD: with the yaw rate when measured */
     if (flail_fly(&h, c->a180[0], ay, c->yaw180, r->n, dt, i0, FLAIL_DX_M, FLAIL_DY_M)) {
-        s->thiv_kmh = known(h.v_ms * KMH);
+        s->thiv_kmh = known(h.v_ms * CS_KMH_PER_MS);
         s->thiv_time_s = known(h.t_s + record_time(r, i0));
         for (size_t i = 0; i < r->n; i++) {
             double y = ay ? ay[i] : 0.0;
@@ -176,7 +175,7 @@ static void kinematics(sev_result_t *s, chans_t *c, const record_t *r, size_t i0
         if (fabs(dv[i]) > fabs(dv[iv])) iv = i;
     }
     s->pol = dv[iv] > 0.0 ? +1 : -1;
-    s->delta_v_kmh = known(fabs(dv[iv]) * KMH);
+    s->delta_v_kmh = known(fabs(dv[iv]) * CS_KMH_PER_MS);
 
     if (!(s->v0_kmh > 0.0)) {
         const char *why = "needs the impact speed (EV5 header or --v0 KMH)";
@@ -184,7 +183,7 @@ static void kinematics(sev_result_t *s, chans_t *c, const record_t *r, size_t i0
         return;
     }
     /* closing velocity u = v0 - p dv, crush = integral of u */
-    double v0 = s->v0_kmh / KMH, p = s->pol, *cr = c->crush;
+    double v0 = s->v0_kmh / CS_KMH_PER_MS, p = s->pol, *cr = c->crush;
     cr[i0] = 0.0;
     for (size_t i = i0 + 1; i < n; i++)
         cr[i] = cr[i - 1] + 0.5 * dt * ((v0 - p * dv[i - 1]) + (v0 - p * dv[i]));
@@ -215,7 +214,7 @@ static void kinematics(sev_result_t *s, chans_t *c, const record_t *r, size_t i0
         return;
     }
     s->t_sep_s = known(record_time(r, is));
-    s->rebound_kmh = known(-(v0 - p * dv[is]) * KMH);   /* speed away */
+    s->rebound_kmh = known(-(v0 - p * dv[is]) * CS_KMH_PER_MS);   /* speed away */
     s->residual_crush_m = known(cr[is]);
 }
 
@@ -227,7 +226,7 @@ static void olc_figure(sev_result_t *s, const chans_t *c, const record_t *r, siz
         return;
     }
     size_t n = r->n - i0;
-    double *v = malloc(n * sizeof *v), olc, t1, t2, v0 = s->v0_kmh / KMH;
+    double *v = malloc(n * sizeof *v), olc, t1, t2, v0 = s->v0_kmh / CS_KMH_PER_MS;
     int why = 0;
     if (!v) {
         s->olc_g = s->olc_t1_s = s->olc_t2_s = unknown("out of memory");
@@ -310,14 +309,14 @@ void sev_curves_free(sev_curves_t *cv)
 /* The curves from the filtered channels, after the figures. */
 static void curves_fill(sev_curves_t *cv, const chans_t *c, const sev_result_t *s, const record_t *r, size_t i0)
 {
-    double v0 = s->v0_kmh / KMH;
+    double v0 = s->v0_kmh / CS_KMH_PER_MS;
     cv->v_known = v0 > 0.0;
     for (size_t i = 0; i < r->n; i++) {
         cv->raw_g[i] = r->ch[REC_AX][i] - s->offset[REC_AX];
         cv->a180_g[i] = c->a180[0][i];
         cv->a60_g[i] = c->ax60[i];
         double dv = i < i0 ? 0.0 : c->tmp[i];   /* kinematics leaves dv in tmp */
-        cv->v_kmh[i] = (cv->v_known ? v0 - s->pol * dv : dv) * KMH;
+        cv->v_kmh[i] = (cv->v_known ? v0 - s->pol * dv : dv) * CS_KMH_PER_MS;
         cv->crush_m[i] = i < i0 || !cv->v_known ? NAN : c->crush[i];
     }
 }

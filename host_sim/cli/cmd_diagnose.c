@@ -24,6 +24,7 @@
 #include "models/model_file.h"
 #include "report/report.h"
 #include "standards/severity.h"
+#include "models/pwlpm.h"
 
 static void json_str(const char *s)
 {
@@ -260,8 +261,8 @@ int cmd_diagnose(int argc, char **argv)
         }
     }
     if (start) {
-        sm.p[0] = p.mass_kg; /* the record's mass and speed */
-        sm.p[1] = p.v0_ms * CS_KMH_PER_MS;
+        sm.p[PWLPM_MASS_KG] = p.mass_kg; /* the record's mass and speed */
+        sm.p[PWLPM_V0_KMH] = p.v0_ms * CS_KMH_PER_MS;
         p.start = &sm;
     }
     diag_result_t r;

@@ -257,20 +257,20 @@ static double sumsq_fn(const double *x, double bound, void *ctx)
 static void bounds(const model_t *m, const diag_pulse_t *p, int i, double *lo, double *hi)
 {
     const model_param_t *q = &m->kind->params[i];
-    double cm = m->p[8], v0 = p->v0_ms;
+    double cm = m->p[PWLPM_CM_M], v0 = p->v0_ms;
     *lo = q->lo;
     *hi = q->hi;
-    if (i == 6) { *lo = 0.05 * cm; *hi = 0.45 * cm; }
-    if (i == 7) { *lo = 0.50 * cm; *hi = 0.95 * cm; }
-    if (i == 13) { *lo = 0.05 * v0; *hi = 0.45 * v0; }
-    if (i == 14) { *lo = 0.50 * v0; *hi = 0.95 * v0; }
+    if (i == PWLPM_X1_M) { *lo = 0.05 * cm; *hi = 0.45 * cm; }
+    if (i == PWLPM_X2_M) { *lo = 0.50 * cm; *hi = 0.95 * cm; }
+    if (i == PWLPM_V1_MS) { *lo = 0.05 * v0; *hi = 0.45 * v0; }
+    if (i == PWLPM_V2_MS) { *lo = 0.50 * v0; *hi = 0.95 * v0; }
     /* the passenger compartment is most of a car (the front structure with
      * the engine is 20-50%): a light "compartment" on a spring is a sensor
      * mount, not this extension. A stiff link leaves the compartment's share
      * poorly determined, and ringing near the link's frequency pulls it
      * light, so the fit may rest on this physical limit (diagnose.c) */
-    if (!strcmp(q->name, "compartment_mass_kg")) { *lo = fmax(*lo, 0.5 * m->p[0]); *hi = fmin(*hi, 0.95 * m->p[0]); }
-    if (!strcmp(q->name, "engine_mass_kg")) *hi = fmin(*hi, 0.3 * m->p[0]);
+    if (!strcmp(q->name, "compartment_mass_kg")) { *lo = fmax(*lo, 0.5 * m->p[PWLPM_MASS_KG]); *hi = fmin(*hi, 0.95 * m->p[PWLPM_MASS_KG]); }
+    if (!strcmp(q->name, "engine_mass_kg")) *hi = fmin(*hi, 0.3 * m->p[PWLPM_MASS_KG]);
 }
 
 /* restraint_slack hook (ext_restraint_slack.h): the same bounds for its two-channel fit */
@@ -415,10 +415,14 @@ static int law_grid(const diag_pulse_t *p, const double *xs, const double *vs, c
                     if (!(e < err[3 * a + b])) continue;
                     model_t t = *m;
                     for (int j = 0; j < 4; j++) {
-                        t.p[2 + j] = fmax(kc[j], 1e3);
-                        t.p[9 + j] = fmax(kc[4 + j], 10);
+                        t.p[PWLPM_K1 + j] = fmax(kc[j], 1e3);
+                        t.p[PWLPM_C1 + j] = fmax(kc[4 + j], 10);
                     }
-                    t.p[6] = xk[1]; t.p[7] = xk[2]; t.p[8] = cm; t.p[13] = vk[1]; t.p[14] = vk[2];
+                    t.p[PWLPM_X1_M] = xk[1];
+                    t.p[PWLPM_X2_M] = xk[2];
+                    t.p[PWLPM_CM_M] = cm;
+                    t.p[PWLPM_V1_MS] = vk[1];
+                    t.p[PWLPM_V2_MS] = vk[2];
                     err[3 * a + b] = e;
                     law[3 * a + b] = t;
                 }
@@ -469,13 +473,12 @@ static void try_start(model_t *m, const model_kind_t *k, const diag_pulse_t *p, 
 int diag_fit_base(model_t *m, const diag_pulse_t *p)
 {
     memset(m, 0, sizeof *m);
-    m->kind = model_kind("pwlpm");
-    if (!m->kind) return -1;
+    m->kind = &model_pwlpm;
     double v0 = p->v0_ms;
-    m->p[0] = p->mass_kg;
-    m->p[1] = v0 * CS_KMH_PER_MS;
-    m->p[15] = v0 * CS_KMH_PER_MS;
-    m->p[16] = 0;
+    m->p[PWLPM_MASS_KG] = p->mass_kg;
+    m->p[PWLPM_V0_KMH] = v0 * CS_KMH_PER_MS;
+    m->p[PWLPM_VCAL_KMH] = v0 * CS_KMH_PER_MS;
+    m->p[PWLPM_EXTRAPOLATE] = 0;
     /* equation-error starts over a knot grid, the best one per stiffness-knot
      * pair polished on the filtered objective. Not just the best few overall:
      * the equation error weighs the filtered pulse's ringing as force, most
@@ -507,7 +510,7 @@ int diag_fit_base(model_t *m, const diag_pulse_t *p)
         o.substeps = (int)ceil(p->dt_s / MAX_H_S);
         if (fit_run(&o, &res, err, sizeof err) == 0) {
             model_t t = res.model;
-            t.p[8] = m->p[8];
+            t.p[PWLPM_CM_M] = m->p[PWLPM_CM_M];
             double g = lsq(&t, p, 1500);
             if (g < f) { f = g; *m = t; }
         }
@@ -552,7 +555,7 @@ int diag_fit_ext(model_t *m, const model_kind_t *k, const model_t *base, const d
     if (!e) return -1;
     diag_sim_t s;
     if (diag_sim_alloc(&s, p->n)) { diag_sim_free(&s); return -1; }
-    double dmax = diag_simulate(base, p, &s) ? base->p[8] : s.dmax_m;
+    double dmax = diag_simulate(base, p, &s) ? base->p[PWLPM_CM_M] : s.dmax_m;
     diag_sim_free(&s);
     int ng = e->start(0, p->mass_kg, dmax, (double[EXT_MAX_P]){0});
     int ns = e->adapt ? 2 * ng : ng; /* ext.h: each start as is and bent back */
@@ -596,7 +599,7 @@ int diag_refine_ext(model_t *m, const diag_pulse_t *p)
 int diag_start_check(const model_t *m, char *err, size_t errlen)
 {
     const ext_t *e = ext_of(m->kind);
-    if (m->kind == model_kind("pwlpm") || (e && !e->needs_occupant && !e->needs_engine)) return 0;
+    if (m->kind == &model_pwlpm || (e && !e->needs_occupant && !e->needs_engine)) return 0;
     snprintf(err, errlen, "start model %s: not the pwlpm or a vehicle-channel extension of the catalogue",
              m->kind->name);
     return -1;

@@ -1,7 +1,7 @@
 /* ext.h - the diagnosis catalogue: physics extensions of the base pwlpm.
  *
  * Each extension is a model kind (host_sim/ext_NAME.c) whose parameters are
- * the pwlpm's (the same names, bounds and order: MODEL_PWLPM_PARAMS) followed by
+ * the pwlpm's (the same names, bounds and order: PWLPM_PARAM_ROWS) followed by
  * its own; its builder calls the pwlpm builder and adds masses and elements
  * for the firmware integrator. Model files name the kind (model =
  * unloading_hysteresis, ...) and carry the extension keys, so `crashsim
@@ -16,9 +16,9 @@
 
 #include <stddef.h>
 #include "fit/fit.h"
-#include "models/model.h"
+#include "models/pwlpm.h"
 
-#define EXT_N_BASE 17   /* parameters of the pwlpm, first in every extension */
+#define EXT_N_BASE PWLPM_N   /* the pwlpm's parameters, first in every extension (models/pwlpm.h) */
 #define EXT_MAX_START 18
 #define EXT_MAX_P 16     /* own parameters of an extension, at most */
 

@@ -32,7 +32,7 @@ int ext_fit(const ext_t *e, const fit_opts_t *o, fit_result_t *res, char *err, s
         for (int i = 0; i < np; i++)
             if (!(k->params[i].flags & MP_INPUT)) all |= 1ull << i;
     own &= all;
-    int ns = e->start(0, o->model.p[0], dmax, (double[EXT_MAX_P]){0});
+    int ns = e->start(0, o->model.p[PWLPM_MASS_KG], dmax, (double[EXT_MAX_P]){0});
     if (ns > EXT_MAX_START) ns = EXT_MAX_START;
     double *got = malloc(sizeof(double) * (size_t)np * (size_t)ns), cost[EXT_MAX_START];
     int order[EXT_MAX_START], ng = 0;
@@ -40,7 +40,7 @@ int ext_fit(const ext_t *e, const fit_opts_t *o, fit_result_t *res, char *err, s
     for (int s = 0; s < ns; s++) {
         fit_opts_t t = *o;
         memcpy(t.model.p, base.model.p, sizeof(double) * EXT_N_BASE);
-        e->start(s, o->model.p[0], dmax, t.model.p + EXT_N_BASE);
+        e->start(s, o->model.p[PWLPM_MASS_KG], dmax, t.model.p + EXT_N_BASE);
         for (int i = EXT_N_BASE; i < np; i++) /* the caller's inputs stand */
             if (k->params[i].flags & MP_INPUT && isfinite(o->model.p[i])) t.model.p[i] = o->model.p[i];
         if (e->adapt) e->adapt(t.model.p);
@@ -84,7 +84,7 @@ void ext_inputs(const ext_t *e, model_t *m)
 {
     double own[EXT_MAX_P] = {0};
     int icm = model_param_index(m->kind, "cm_m");
-    e->start(0, m->p[0], icm >= 0 ? m->p[icm] : 1, own);
+    e->start(0, m->p[PWLPM_MASS_KG], icm >= 0 ? m->p[icm] : 1, own);
     for (int i = EXT_N_BASE; i < m->kind->n_params; i++)
         if (m->kind->params[i].flags & MP_INPUT && isnan(m->p[i])) m->p[i] = own[i - EXT_N_BASE];
 }

@@ -6,7 +6,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include "models/model.h"
+#include "models/pwlpm.h"
 
 #define MODEL_KINDS(X) X(msd1) X(cubic) X(pwlpm) X(msd2) X(occupant) X(vtv) \
     X(unloading_hysteresis) X(secondary_mass_impact) X(sensor_offset) X(barrier_compliance) \
@@ -81,24 +81,22 @@ static void fill(lpm_pwl_t *p, const double at[4], const double val[4])
 int model_pwl_elem(lpm_elem_t *e, const double *blk, double vtop_ms,
                    const char *prefix, const char *vtop_key, char *err, unsigned long errlen)
 {
-    static const char *const key[MODEL_PWL_BLOCK] = {
-        "k1", "k2", "k3", "k4", "x1_m", "x2_m", "cm_m",
-        "c1", "c2", "c3", "c4", "v1_ms", "v2_ms"};
+    const model_param_t *key = model_pwlpm.params + PWLPM_K1; /* the block's names */
     const double xk[4] = {0, blk[4], blk[5], blk[6]};
     const double vk[4] = {0, blk[11], blk[12], vtop_ms};
     const char *bad = NULL, *what = "";
 
     for (int i = 0; i < MODEL_PWL_BLOCK && !bad; i++)
-        if (!isfinite(blk[i]) || blk[i] < 0) { bad = key[i]; what = "must be finite and >= 0"; }
+        if (!isfinite(blk[i]) || blk[i] < 0) { bad = key[i].name; what = "must be finite and >= 0"; }
     for (int i = 1; i < 4 && !bad; i++)
-        if (!(xk[i] > xk[i - 1])) { bad = key[3 + i]; what = i == 1 ? "must be > 0" : "knots out of order (need x1_m < x2_m < cm_m)"; }
+        if (!(xk[i] > xk[i - 1])) { bad = key[3 + i].name; what = i == 1 ? "must be > 0" : "knots out of order (need x1_m < x2_m < cm_m)"; }
     for (int i = 1; i < 4 && !bad; i++)
         if (!(vk[i] > vk[i - 1])) {
             if (i == 3) {
                 snprintf(err, errlen, "%s: knots out of order (need v2_ms < %s)", vtop_key, vtop_key);
                 return -1;
             }
-            bad = key[10 + i];
+            bad = key[10 + i].name;
             what = i == 1 ? "must be > 0" : "knots out of order (need v1_ms < v2_ms)";
         }
     if (bad) {

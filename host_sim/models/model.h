@@ -80,7 +80,7 @@ int model_set_v0(model_t *m, double v0_kmh);
  * k1 k2 k3 k4 (N/m) x1_m x2_m cm_m (knots of k over deflection, m)
  * c1 c2 c3 c4 (Ns/m) v1_ms v2_ms (knots of c over rate, m/s); the top rate
  * knot (the impact speed of calibration) is passed apart. */
-#define MODEL_PWL_BLOCK 13
+#define MODEL_PWL_BLOCK 13   /* the pwlpm's PWLPM_K1 .. PWLPM_V2_MS (models/pwlpm.h) */
 
 /* Fill e's k and c curves from blk[MODEL_PWL_BLOCK] and the top rate knot
  * vtop_ms. Checks 0 < x1 < x2 < cm, 0 < v1 < v2 < vtop and k, c >= 0; on
@@ -94,20 +94,6 @@ int model_need_positive(const double *p, const model_param_t *params, int n, cha
 
 /* A Kelvin element (constant k and c) from mass a into b. */
 void model_kelvin_elem(lpm_elem_t *e, int a, int b, double k, double c, unsigned flags);
-
-/* The pwlpm's parameter table as an initializer list: model_pwlpm.c's own,
- * and the head of every diagnosis extension's (ext.h), which C cannot build
- * by concatenating static arrays. Mass, speed, stiffness and damping are
- * bounded by the one limits table (io/limits.h). */
-#define MODEL_PWLPM_PARAMS \
-    {"mass_kg", LIM_MASS_LO, LIM_MASS_HI, MP_INPUT}, {"v0_kmh", LIM_SPEED_LO, LIM_SPEED_HI, MP_INPUT}, \
-    {"k1", LIM_STIFF_LO, LIM_STIFF_HI, MP_LOG}, {"k2", LIM_STIFF_LO, LIM_STIFF_HI, MP_LOG}, \
-    {"k3", LIM_STIFF_LO, LIM_STIFF_HI, MP_LOG}, {"k4", LIM_STIFF_LO, LIM_STIFF_HI, MP_LOG}, \
-    {"x1_m", 0.001, 3, 0}, {"x2_m", 0.001, 3, 0}, {"cm_m", 0.01, 3, MP_INPUT}, \
-    {"c1", LIM_DAMP_LO, LIM_DAMP_HI, MP_LOG}, {"c2", LIM_DAMP_LO, LIM_DAMP_HI, MP_LOG}, \
-    {"c3", LIM_DAMP_LO, LIM_DAMP_HI, MP_LOG}, {"c4", LIM_DAMP_LO, LIM_DAMP_HI, MP_LOG}, \
-    {"v1_ms", 0.01, 100, 0}, {"v2_ms", 0.01, 100, 0}, {"vcal_kmh", LIM_SPEED_LO, LIM_SPEED_HI, MP_INPUT}, \
-    {"extrapolate", -1, 1, MP_INPUT | MP_OPTIONAL}
 
 /* The F.5 / F.6 choice of an `extrapolate` parameter (-1 auto, 0 F.5 hold,
  * 1 F.6 extrapolate and clamp): auto extrapolates when v0 differs from the

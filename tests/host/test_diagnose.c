@@ -5,9 +5,8 @@
 #include "check.h"
 #include "diagnose/diagnose.h"
 #include "diagnose/ext.h"
+#include "models/pwlpm.h"
 #include "standards/j211.h"
-
-extern const model_kind_t model_pwlpm;
 
 /* A 1500 kg car at 15 m/s on n samples of 0.1 ms, record arrays a, v, x. */
 static diag_pulse_t car_pulse(double *a, double *v, double *x, size_t n)
@@ -22,13 +21,25 @@ static diag_pulse_t car_pulse(double *a, double *v, double *x, size_t n)
     return p;
 }
 
-/* Model kind `kind` with the pwlpm's values base (extension values 0). */
-static model_t car_model(const char *kind, const double *base)
+/* Model kind `kind` for that car at 54 km/h (extension values 0): a crush
+ * law of constant k (N/m) and c (Ns/m), knots at 0.2 and 0.5 m of a 1 m
+ * upper knot, rate knots at 3 and 8 m/s. */
+static model_t car_model(const char *kind, double k, double c)
 {
     model_t m;
     memset(&m, 0, sizeof m);
     m.kind = model_kind(kind);
-    for (int j = 0; j < EXT_N_BASE; j++) m.p[j] = base[j];
+    m.p[PWLPM_MASS_KG] = 1500;
+    m.p[PWLPM_V0_KMH] = m.p[PWLPM_VCAL_KMH] = 54;
+    for (int j = 0; j < 4; j++) {
+        m.p[PWLPM_K1 + j] = k;
+        m.p[PWLPM_C1 + j] = c;
+    }
+    m.p[PWLPM_X1_M] = 0.2;
+    m.p[PWLPM_X2_M] = 0.5;
+    m.p[PWLPM_CM_M] = 1;
+    m.p[PWLPM_V1_MS] = 3;
+    m.p[PWLPM_V2_MS] = 8;
     return m;
 }
 
@@ -169,14 +180,15 @@ int main(void)
         q[EXT_N_BASE + 1] = 20;
         double kb = 800 * pow(2 * M_PI * 20, 2); /* 1.26e7 N/m */
         ke[3] = 0.8 * kb;
-        for (int j = 0; j < 4; j++) q[2 + j] = ke[j];
-        q[6] = 0.2; q[7] = 0.45;
+        for (int j = 0; j < 4; j++) q[PWLPM_K1 + j] = ke[j];
+        q[PWLPM_X1_M] = 0.2;
+        q[PWLPM_X2_M] = 0.45;
         e->adapt(q);
         for (int j = 0; j < 3; j++)
-            CHECK_REL(1 / (1 / q[2 + j] + 1 / kb), ke[j], 1e-12, "series pair gives k_eff back");
-        CHECK_REL(q[5], 4 * ke[3], 1e-12, "too soft a support: k capped at 4 k_eff");
-        CHECK_REL(q[6], 0.2 * ke[1] / q[3], 1e-12, "x1 moves to the crush");
-        CHECK_REL(q[7], 0.45 * ke[2] / q[4], 1e-12, "x2 moves to the crush");
+            CHECK_REL(1 / (1 / q[PWLPM_K1 + j] + 1 / kb), ke[j], 1e-12, "series pair gives k_eff back");
+        CHECK_REL(q[PWLPM_K4], 4 * ke[3], 1e-12, "too soft a support: k capped at 4 k_eff");
+        CHECK_REL(q[PWLPM_X1_M], 0.2 * ke[1] / q[PWLPM_K2], 1e-12, "x1 moves to the crush");
+        CHECK_REL(q[PWLPM_X2_M], 0.45 * ke[2] / q[PWLPM_K3], 1e-12, "x2 moves to the crush");
     }
     /* the barrier's moving support (ext.h support): a face of 600 kg on a
      * 20 Hz support (10% damping) under a force step F0 from t = 0 moves as
@@ -207,8 +219,7 @@ int main(void)
         enum { NR = 2000 };
         static double ar[NR], vr[NR], xr[NR];
         diag_pulse_t p = car_pulse(ar, vr, xr, NR);
-        const double base[EXT_N_BASE] = {1500, 54, 1.5e6, 1.5e6, 1.5e6, 1.5e6, 0.2, 0.5, 1, 2e4, 2e4, 2e4, 2e4, 3, 8, 54, 0};
-        model_t m = car_model("barrier_compliance", base);
+        model_t m = car_model("barrier_compliance", 1.5e6, 2e4);
         m.p[EXT_N_BASE] = 600;
         m.p[EXT_N_BASE + 1] = 25;
         diag_sim_t s;
@@ -219,7 +230,7 @@ int main(void)
         model_t wr = m;
         wr.p[EXT_N_BASE] = 3000;
         wr.p[EXT_N_BASE + 1] = 8;
-        for (int j = 2; j < 6; j++) wr.p[j] = 0.7e6;
+        for (int j = 0; j < 4; j++) wr.p[PWLPM_K1 + j] = 0.7e6;
         double ssr_wrong = diag_ssr(&wr, &p, &s);
         model_t lm = wr;
         double ssr_lm = diag_polish(&lm, &p);
@@ -242,8 +253,7 @@ int main(void)
         enum { NS = 2000 };
         static double a0[NS], v0[NS], x0[NS];
         diag_pulse_t p = car_pulse(a0, v0, x0, NS);
-        const double base[EXT_N_BASE] = {1500, 54, 10, 10, 10, 10, 0.2, 0.5, 1, 1, 1, 1, 1, 3, 8, 54, 0};
-        model_t m = car_model("braking_friction", base);
+        model_t m = car_model("braking_friction", 10, 1);
         CHECK(m.kind != NULL, "braking_friction is a registered kind");
         if (m.kind) {
             m.p[EXT_N_BASE] = 0.5;
@@ -264,8 +274,10 @@ int main(void)
                1.126e-6 s^2, it stops there; of the wrong sign (a mount
                reads -a''/w^2, never +) it is 0 */
             m.kind = model_kind("pwlpm");
-            for (int j = 2; j < 6; j++) m.p[j] = 1e6;
-            for (int j = 9; j < 13; j++) m.p[j] = 1;
+            for (int j = 0; j < 4; j++) {
+                m.p[PWLPM_K1 + j] = 1e6;
+                m.p[PWLPM_C1 + j] = 1;
+            }
             CHECK(diag_simulate(&m, &p, &s) == 0, "simulate a linear spring");
             p.mount = 1; /* from here the models carry the mount's term */
             static double clean[NS];

@@ -19,6 +19,7 @@
 #include "fit/fit_seed.h"
 #include "standards/j211.h"
 #include "numeric/rng.h"
+#include "models/pwlpm.h"
 #include "models/sim.h"
 
 #define PI 3.141592653589793
@@ -81,11 +82,20 @@ typedef struct {
 
 static void truth_model(const truth_t *t, double cm, model_t *m)
 {
-    const model_kind_t *k = model_kind("pwlpm");
-    m->kind = k;
-    double v[] = {t->mass, t->v0_kmh, t->k[0], t->k[1], t->k[2], t->k[3], t->x1, t->x2, cm,
-                  t->c[0], t->c[1], t->c[2], t->c[3], t->v1, t->v2, t->v0_kmh, -1};
-    for (int i = 0; i < k->n_params; i++) m->p[i] = v[i];
+    memset(m, 0, sizeof *m);
+    m->kind = &model_pwlpm;
+    m->p[PWLPM_MASS_KG] = t->mass;
+    m->p[PWLPM_V0_KMH] = m->p[PWLPM_VCAL_KMH] = t->v0_kmh;
+    for (int j = 0; j < 4; j++) {
+        m->p[PWLPM_K1 + j] = t->k[j];
+        m->p[PWLPM_C1 + j] = t->c[j];
+    }
+    m->p[PWLPM_X1_M] = t->x1;
+    m->p[PWLPM_X2_M] = t->x2;
+    m->p[PWLPM_CM_M] = cm;
+    m->p[PWLPM_V1_MS] = t->v1;
+    m->p[PWLPM_V2_MS] = t->v2;
+    m->p[PWLPM_EXTRAPOLATE] = -1;
 }
 
 /* Simulate the truth (cm = its own maximum crush, by fixed-point iteration),
@@ -105,7 +115,7 @@ static void make_record(const truth_t *t, model_t *m, sim_result_t *sr, record_t
         cm = c2;
         sim_free(sr);
     }
-    CHECK_NEAR(m->p[8], sr->mass[0].max_crush_m, 1e-6, "truth's upper knot = its maximum crush");
+    CHECK_NEAR(m->p[PWLPM_CM_M], sr->mass[0].max_crush_m, 1e-6, "truth's upper knot = its maximum crush");
     size_t npre = (size_t)(0.02 * t->fs), n = npre + sr->n;
     memset(r, 0, sizeof *r);
     r->n = n, r->dt_s = 1 / t->fs, r->t0_s = -(double)npre / t->fs, r->axes = 1;

@@ -5,6 +5,7 @@
 #include "check.h"
 #include "models/model.h"
 #include "models/model_msd1.h"
+#include "models/pwlpm.h"
 #include "models/sim.h"
 
 #define KMH (1.0 / 3.6)
@@ -178,7 +179,7 @@ static void table_f2(void)
     for (int i = 0; i < 5; i++) {
         model_sys_t sys;
         sim_result_t r;
-        p[1] = v[i];
+        p[PWLPM_V0_KMH] = v[i];
         if (build("pwlpm", p, &sys) || run(&sys, &r, 0)) return;
         cm[i] = r.mass[0].max_crush_m;
         tm[i] = r.mass[0].t_max_crush_s;
@@ -256,8 +257,30 @@ static void occupant(void)
     sim_free(&r);
 }
 
+/* ---- the pwlpm's parameters by name (models/pwlpm.h) -------------------- */
+static void pwlpm_names(void)
+{
+    /* the thesis's F.5 order, written out here: each name at its enum */
+    static const struct { int id; const char *name; } want[] = {
+        {PWLPM_MASS_KG, "mass_kg"}, {PWLPM_V0_KMH, "v0_kmh"}, {PWLPM_K1, "k1"}, {PWLPM_K2, "k2"},
+        {PWLPM_K3, "k3"}, {PWLPM_K4, "k4"}, {PWLPM_X1_M, "x1_m"}, {PWLPM_X2_M, "x2_m"}, {PWLPM_CM_M, "cm_m"},
+        {PWLPM_C1, "c1"}, {PWLPM_C2, "c2"}, {PWLPM_C3, "c3"}, {PWLPM_C4, "c4"}, {PWLPM_V1_MS, "v1_ms"},
+        {PWLPM_V2_MS, "v2_ms"}, {PWLPM_VCAL_KMH, "vcal_kmh"}, {PWLPM_EXTRAPOLATE, "extrapolate"}};
+    const int n = (int)(sizeof want / sizeof want[0]);
+    const model_kind_t *k = model_kind("pwlpm");
+    CHECK(k == &model_pwlpm && k->n_params == PWLPM_N && PWLPM_N == n, "pwlpm: %d parameters, PWLPM_N %d",
+          k ? k->n_params : -1, PWLPM_N);
+    for (int i = 0; i < n && k; i++)
+        CHECK(model_param_index(k, want[i].name) == want[i].id, "pwlpm: %s at PWLPM index %d", want[i].name,
+              want[i].id);
+    /* the piecewise block k1 .. v2_ms is model_pwl_elem's, in its order */
+    CHECK(PWLPM_V2_MS - PWLPM_K1 + 1 == MODEL_PWL_BLOCK && PWLPM_CM_M - PWLPM_K1 == 6 && PWLPM_C1 - PWLPM_K1 == 7,
+          "pwlpm: k1 .. v2_ms is one MODEL_PWL_BLOCK");
+}
+
 int main(void)
 {
+    pwlpm_names();
     table_3_3();
     cubic();
     /* Table A.1 (A.1 as printed: m1 the chassis on k1, c1 against the

@@ -7,9 +7,8 @@
 #include "diagnose/ext.h"
 
 #define ZETA 0.1
-static const model_param_t params[] = {MODEL_PWLPM_PARAMS, {"barrier_mass_kg", 50, 5000, MP_LOG},
+static const model_param_t params[] = {PWLPM_PARAM_ROWS {"barrier_mass_kg", 50, 5000, MP_LOG},
                                        {"barrier_frequency_hz", 5, 80, MP_LOG}};
-extern const model_kind_t model_pwlpm;
 
 static int build(const double *p, model_sys_t *sys, char *err, unsigned long errlen)
 {
@@ -49,12 +48,12 @@ static void adapt(double *p)
 {
     double kb = p[EXT_N_BASE] * pow(2 * M_PI * p[EXT_N_BASE + 1], 2), s[4];
     for (int j = 0; j < 4; j++) {
-        double ke = p[2 + j], k = ke < 0.75 * kb ? ke * kb / (kb - ke) : 4 * ke;
+        double ke = p[PWLPM_K1 + j], k = ke < 0.75 * kb ? ke * kb / (kb - ke) : 4 * ke;
         s[j] = ke / k;
-        p[2 + j] = k;
+        p[PWLPM_K1 + j] = k;
     }
-    double x1 = p[6] * s[1], x2 = p[7] * s[2];
-    if (x1 < x2) { p[6] = x1; p[7] = x2; }
+    double x1 = p[PWLPM_X1_M] * s[1], x2 = p[PWLPM_X2_M] * s[2];
+    if (x1 < x2) { p[PWLPM_X1_M] = x1; p[PWLPM_X2_M] = x2; }
 }
 
 /* The face driven by the crush force: mb y'' + cb y' + kb y = F, stepped

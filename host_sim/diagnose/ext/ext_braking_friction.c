@@ -4,15 +4,14 @@
 #include <string.h>
 #include "diagnose/ext.h"
 
-static const model_param_t params[] = {MODEL_PWLPM_PARAMS, {"mu", 0, 1.5, 0}};
-extern const model_kind_t model_pwlpm;
+static const model_param_t params[] = {PWLPM_PARAM_ROWS {"mu", 0, 1.5, 0}};
 
 static int build(const double *p, model_sys_t *sys, char *err, unsigned long errlen)
 {
     if (model_pwlpm.build(p, sys, err, errlen)) return -1;
     lpm_elem_t *e = &sys->lpm.elem[sys->lpm.n_elem++];
     model_kelvin_elem(e, 0, LPM_GROUND, 0, 0, 0);
-    e->friction_n = (cs_real)(p[EXT_N_BASE] * p[0] * CS_G);
+    e->friction_n = (cs_real)(p[EXT_N_BASE] * p[PWLPM_MASS_KG] * CS_G);
     return 0;
 }
 

@@ -15,14 +15,13 @@
 #include "diagnose/ext.h"
 
 #define ZETA 0.1
-static const model_param_t params[] = {MODEL_PWLPM_PARAMS, {"compartment_mass_kg", 20, 5000, MP_LOG | MP_LIMIT_LO},
+static const model_param_t params[] = {PWLPM_PARAM_ROWS {"compartment_mass_kg", 20, 5000, MP_LOG | MP_LIMIT_LO},
                                        {"frequency_hz", 5, 150, MP_LOG}};
-extern const model_kind_t model_pwlpm;
 
 static int build(const double *p, model_sys_t *sys, char *err, unsigned long errlen)
 {
     if (model_pwlpm.build(p, sys, err, errlen)) return -1;
-    double m = p[0], mc = p[EXT_N_BASE], m1 = m - mc;
+    double m = p[PWLPM_MASS_KG], mc = p[EXT_N_BASE], m1 = m - mc;
     if (!(m1 > 0.02 * m)) {
         snprintf(err, errlen, "compartment_mass_kg: must be below mass_kg");
         return -1;

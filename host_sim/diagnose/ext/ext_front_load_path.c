@@ -43,7 +43,7 @@
 #define EXT_FRONT_SHARE 0.25
 
 static const model_param_t params[] = {
-    MODEL_PWLPM_PARAMS,
+    PWLPM_PARAM_ROWS
     {"front_share", 0.02, 0.6, MP_INPUT},
     {"front_gap_m", 0, 1.5, MP_LIMIT_LO},
     {"front_k", 1e4, 1e8, MP_LOG},
@@ -63,7 +63,7 @@ static int build(const double *p, model_sys_t *sys, char *err, unsigned long err
 {
     if (model_pwlpm.build(p, sys, err, errlen)) return -1;
     const double *q = p + EXT_N_BASE;
-    double m = p[0], mf = q[SHARE] * m;
+    double m = p[PWLPM_MASS_KG], mf = q[SHARE] * m;
     if (!(q[SHARE] > 0 && q[SHARE] < 1)) {
         snprintf(err, errlen, "front_share: must be between 0 and 1");
         return -1;

@@ -15,15 +15,14 @@
 #define I_ZETA (EXT_N_BASE + 2)
 #define I_SLACK (EXT_N_BASE + 3)
 
-static const model_param_t params[] = {MODEL_PWLPM_PARAMS, {"occupant_kg", 1, 1e3, MP_INPUT},
+static const model_param_t params[] = {PWLPM_PARAM_ROWS {"occupant_kg", 1, 1e3, MP_INPUT},
                                        {"restraint_frequency_hz", 2, 60, MP_LOG},
                                        {"restraint_zeta", 0.01, 1.5, 0}, {"slack_m", 0, 0.3, 0}};
-extern const model_kind_t model_pwlpm;
 
 static int build(const double *p, model_sys_t *sys, char *err, unsigned long errlen)
 {
     if (model_pwlpm.build(p, sys, err, errlen)) return -1;
-    double m = p[0], mo = p[I_OCC], w = 2 * M_PI * p[I_FREQ], k = mo * w * w;
+    double m = p[PWLPM_MASS_KG], mo = p[I_OCC], w = 2 * M_PI * p[I_FREQ], k = mo * w * w;
     if (!(mo < 0.5 * m)) {
         snprintf(err, errlen, "occupant_kg: must be below half of mass_kg");
         return -1;

@@ -17,15 +17,14 @@
 #define EXT_FIREWALL_K 3e6      /* N/m, engine against the firewall */
 #define EXT_MOUNT_TRAVEL_M 0.04 /* m, mount travel before the firewall */
 
-static const model_param_t params[] = {MODEL_PWLPM_PARAMS, {"gap_m", 0.02, 2, 0},
+static const model_param_t params[] = {PWLPM_PARAM_ROWS {"gap_m", 0.02, 2, 0},
                                        {"engine_mass_kg", 10, 600, MP_LOG},
                                        {"mount_frequency_hz", 5, 80, MP_LOG}};
-extern const model_kind_t model_pwlpm;
 
 static int build(const double *p, model_sys_t *sys, char *err, unsigned long errlen)
 {
     if (model_pwlpm.build(p, sys, err, errlen)) return -1;
-    double m = p[0], gap = p[EXT_N_BASE], me = p[EXT_N_BASE + 1], w = 2 * M_PI * p[EXT_N_BASE + 2];
+    double m = p[PWLPM_MASS_KG], gap = p[EXT_N_BASE], me = p[EXT_N_BASE + 1], w = 2 * M_PI * p[EXT_N_BASE + 2];
     if (!(me < 0.5 * m)) {
         snprintf(err, errlen, "engine_mass_kg: must be below half of mass_kg");
         return -1;

@@ -3,8 +3,7 @@
  * acceleration, which integrates into a velocity drift. */
 #include "diagnose/ext.h"
 
-static const model_param_t params[] = {MODEL_PWLPM_PARAMS, {"offset_g", -20, 20, 0}};
-extern const model_kind_t model_pwlpm;
+static const model_param_t params[] = {PWLPM_PARAM_ROWS {"offset_g", -20, 20, 0}};
 
 static int build(const double *p, model_sys_t *sys, char *err, unsigned long errlen)
 {

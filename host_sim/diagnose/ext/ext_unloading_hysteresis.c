@@ -4,8 +4,7 @@
  * keeps a permanent crush and rebounds less. */
 #include "diagnose/ext.h"
 
-static const model_param_t params[] = {MODEL_PWLPM_PARAMS, {"unloading_ratio", 1, 30, MP_LIMIT_LO}};
-extern const model_kind_t model_pwlpm;
+static const model_param_t params[] = {PWLPM_PARAM_ROWS {"unloading_ratio", 1, 30, MP_LIMIT_LO}};
 
 static int build(const double *p, model_sys_t *sys, char *err, unsigned long errlen)
 {

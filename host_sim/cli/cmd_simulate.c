@@ -14,6 +14,7 @@
 #include "report/report.h"
 #include "models/model_file.h"
 #include "models/sim.h"
+#include "models/sim_drive.h"
 
 static void write_csv(FILE *f, const sim_result_t *r)
 {
@@ -89,7 +90,7 @@ int cmd_simulate(int argc, char **argv)
         fprintf(stderr, "crashsim simulate: -o - and --json both want standard output\n");
         return cli_usage(&cmd);
     }
-    o.substeps = (int)ceil(o.dt_s / 1e-5 - 1e-9);   /* integrate at <= 10 us */
+    o.substeps = sim_substeps(sim_pace_max_h(1e-5, 1e-9), o.dt_s);   /* integrate at <= 10 us */
     model_t m;
     model_sys_t sys;
     sim_result_t r;

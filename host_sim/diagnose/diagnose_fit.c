@@ -20,6 +20,7 @@
 #include "standards/j211.h"
 #include "numeric/nnls.h"
 #include "numeric/opt.h"
+#include "models/sim_drive.h"
 #include "diagnose/ext/ext_restraint_slack.h"
 #include <stdio.h>
 
@@ -155,6 +156,44 @@ int diag_simulate(const model_t *m, const diag_pulse_t *p, diag_sim_t *s)
     return diag_simulate_channel(m, p, s, p->a_g);
 }
 
+/* diag_simulate's view of one run while sim_drive integrates. */
+typedef struct {
+    const model_sys_t *sys;
+    const diag_pulse_t *p;
+    const ext_t *e;
+    diag_sim_t *s;
+    double *a, dmax;    /* a: the sensor's acceleration after the filter pad */
+    int load, sep_found;
+} run_t;
+
+/* Sample i: the occupant's load for the step that follows, the sensor's
+ * histories, maximum crush, separation and the extension's event. */
+static int run_sample(void *ctx, size_t i, lpm_state_t *st)
+{
+    run_t *q = ctx;
+    const model_sys_t *sys = q->sys;
+    const diag_pulse_t *p = q->p;
+    const lpm_elem_t *c = &sys->lpm.elem[0];
+    diag_sim_t *s = q->s;
+    int k = sys->sensor;
+    if (q->load) lpm_set_load(st, &sys->lpm, k, (cs_real)(-p->occ_kg * p->occ_low_g[i] * G0));
+    q->a[i] = st->acc[k] / G0 + sys->offset_g;
+    s->v_ms[i] = st->v[k];
+    s->x_m[i] = st->x[k];
+    double d = st->x[c->a] - (c->b == LPM_GROUND ? 0 : st->x[c->b]);
+    if (d > q->dmax) { q->dmax = d; s->t_mc = (double)i * p->dt_s; }
+    else if (!q->sep_found && i > 0 && st->force[0] <= 0 && d < q->dmax) {
+        q->sep_found = 1;
+        s->t_sep = (double)i * p->dt_s;
+    }
+    if (q->e && q->e->event && isnan(s->t_event)) {
+        double x[LPM_MAX_MASS];
+        for (int j = 0; j < LPM_MAX_MASS; j++) x[j] = st->x[j];
+        if (q->e->event(sys, x)) s->t_event = (double)i * p->dt_s;
+    }
+    return 0;
+}
+
 int diag_simulate_channel(const model_t *m, const diag_pulse_t *p, diag_sim_t *s, const double *rec)
 {
     model_sys_t sys;
@@ -163,43 +202,19 @@ int diag_simulate_channel(const model_t *m, const diag_pulse_t *p, diag_sim_t *s
     const ext_t *e = ext_of(m->kind);
     size_t pad = (size_t)lround(MODEL_PAD_S / p->dt_s);
     if (pad > 4000) pad = 4000;
-    int sub = (int)ceil(p->dt_s / MAX_H_S);
-    cs_real v0[LPM_MAX_MASS];
-    for (int i = 0; i < LPM_MAX_MASS; i++) v0[i] = (cs_real)sys.v0_ms[i];
     int k = sys.sensor, load = p->occ_load && p->occ_low_g && !(e && e->needs_occupant);
     if (load) {
         if (!(sys.lpm.mass_kg[k] > p->occ_kg)) return -1;
         sys.lpm.mass_kg[k] -= (cs_real)p->occ_kg;
     }
-    lpm_state_t st;
-    lpm_init(&st, &sys.lpm, v0);
-    const lpm_elem_t *c = &sys.lpm.elem[0];
-    double dmax = -1;
+    double *a = s->a_g;
+    for (size_t i = 0; i < pad; i++) a[i] = 0;
     s->t_mc = 0;
     s->t_sep = (double)p->n * p->dt_s;
     s->t_event = NAN;
-    int sep_found = 0;
-    double *a = s->a_g;
-    for (size_t i = 0; i < pad; i++) a[i] = 0;
-    for (size_t i = 0; i < p->n; i++) {
-        if (load) lpm_set_load(&st, &sys.lpm, k, (cs_real)(-p->occ_kg * p->occ_low_g[i] * G0));
-        a[pad + i] = st.acc[k] / G0 + sys.offset_g;
-        s->v_ms[i] = st.v[k];
-        s->x_m[i] = st.x[k];
-        double d = st.x[c->a] - (c->b == LPM_GROUND ? 0 : st.x[c->b]);
-        if (d > dmax) { dmax = d; s->t_mc = (double)i * p->dt_s; }
-        else if (!sep_found && i > 0 && st.force[0] <= 0 && d < dmax) {
-            sep_found = 1;
-            s->t_sep = (double)i * p->dt_s;
-        }
-        if (e && e->event && isnan(s->t_event)) {
-            double x[LPM_MAX_MASS];
-            for (int j = 0; j < LPM_MAX_MASS; j++) x[j] = st.x[j];
-            if (e->event(&sys, x)) s->t_event = (double)i * p->dt_s;
-        }
-        lpm_step(&st, &sys.lpm, (cs_real)p->dt_s, sub);
-    }
-    s->dmax_m = dmax;
+    run_t q = {&sys, p, e, s, a + pad, -1, load, 0};
+    sim_drive(&sys, p->dt_s, sim_pace_max_h(MAX_H_S, 0), p->n, run_sample, &q);
+    s->dmax_m = q.dmax;
     if (j211_filter(a, a, pad + p->n, 1 / p->dt_s, DIAG_CFC, J211_SAE)) return -1;
     memmove(a, a + pad, p->n * sizeof *a);
     for (size_t i = 0; i < p->n; i++)
@@ -507,7 +522,7 @@ int diag_fit_base(model_t *m, const diag_pulse_t *p)
         o.ch[0] = &p->cal;
         o.method = FIT_DEFAULT;
         o.seed = (uint64_t)seed;
-        o.substeps = (int)ceil(p->dt_s / MAX_H_S);
+        o.substeps = sim_substeps(sim_pace_max_h(MAX_H_S, 0), p->dt_s);
         if (fit_run(&o, &res, err, sizeof err) == 0) {
             model_t t = res.model;
             t.p[PWLPM_CM_M] = m->p[PWLPM_CM_M];

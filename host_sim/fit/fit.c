@@ -8,6 +8,7 @@
 #include "fit/fit.h"
 #include "fit/fit_seed.h"
 #include "lpm.h"
+#include "models/sim_drive.h"
 #include "numeric/opt.h"
 
 #define MAX_SEEDS 12          /* equation-error seeds kept */
@@ -105,6 +106,37 @@ static void to_coords(const ctx_t *c, const double *p, double *z)
     }
 }
 
+/* One evaluation's comparison while sim_drive integrates. */
+typedef struct {
+    const ctx_t *c;
+    int mass[2];
+    double off[2], bound, cost;
+    double *r;
+} eval_t;
+
+/* Sample i's residuals into the cost (and r); non-zero once it passes the bound. */
+static int eval_sample(void *ctx, size_t i, lpm_state_t *s)
+{
+    eval_t *ev = ctx;
+    const ctx_t *c = ev->c;
+    for (int ch = 0; ch < c->n_ch; ch++) {
+        const pulse_t *p = c->o->ch[ch];
+        int q = 0, mi = ev->mass[ch];
+        double sg = c->sign[ch], wc = c->weight[ch];
+        double e[3] = {wc * c->wa * (sg * s->acc[mi] / CS_G + ev->off[ch] - p->a_g[i]),
+                       wc * c->wv * CS_KMH_PER_MS * (sg * s->v[mi] - p->v_ms[i]),
+                       wc * c->wx * 100 * (sg * s->x[mi] - p->x_m[i])};
+        double w[3] = {c->wa, c->wv, c->wx};
+        for (int k = 0; k < 3; k++) {
+            if (w[k] == 0) continue;
+            if (ev->r) ev->r[((size_t)ch * c->nq + q) * c->n + i] = e[k];
+            ev->cost += c->l1 ? fabs(e[k]) : e[k] * e[k];
+            q++;
+        }
+    }
+    return !(ev->cost <= ev->bound);
+}
+
 /* Integrate and compare. bound: early exit (opt.h); r: residuals or NULL. */
 static double simulate(ctx_t *c, const double *z, double bound, double *r)
 {
@@ -114,35 +146,11 @@ static double simulate(ctx_t *c, const double *z, double bound, double *r)
     to_params(c, z, m.p);
     c->evals++;
     if (model_build(&m, &sys, err, sizeof err)) return INFINITY;
-    lpm_state_t s;
-    cs_real v0[LPM_MAX_MASS];
-    for (int i = 0; i < LPM_MAX_MASS; i++) v0[i] = (cs_real)sys.v0_ms[i];
-    lpm_init(&s, &sys.lpm, v0);
-    int mass[2] = {sys.sensor, c->mass[1]};
-    if (c->n_ch == 2 && mass[1] >= sys.lpm.n_mass) return INFINITY;
-    double off[2] = {sys.offset_g, 0};
-    size_t n = c->n;
-    double cost = 0;
-    for (size_t i = 0; i < n; i++) {
-        if (i > 0) lpm_step(&s, &sys.lpm, (cs_real)c->dt, c->substeps);
-        for (int ch = 0; ch < c->n_ch; ch++) {
-            const pulse_t *p = c->o->ch[ch];
-            int q = 0, mi = mass[ch];
-            double sg = c->sign[ch], wc = c->weight[ch];
-            double e[3] = {wc * c->wa * (sg * s.acc[mi] / CS_G + off[ch] - p->a_g[i]),
-                           wc * c->wv * CS_KMH_PER_MS * (sg * s.v[mi] - p->v_ms[i]),
-                           wc * c->wx * 100 * (sg * s.x[mi] - p->x_m[i])};
-            double w[3] = {c->wa, c->wv, c->wx};
-            for (int k = 0; k < 3; k++) {
-                if (w[k] == 0) continue;
-                if (r) r[((size_t)ch * c->nq + q) * n + i] = e[k];
-                cost += c->l1 ? fabs(e[k]) : e[k] * e[k];
-                q++;
-            }
-        }
-        if (!(cost <= bound)) return cost == cost ? cost : INFINITY; /* early exit, or NaN */
-    }
-    return cost;
+    eval_t ev = {c, {sys.sensor, c->mass[1]}, {sys.offset_g, 0}, bound, 0, r};
+    if (c->n_ch == 2 && ev.mass[1] >= sys.lpm.n_mass) return INFINITY;
+    sim_drive(&sys, c->dt, sim_pace_count(c->substeps), c->n, eval_sample, &ev);
+    if (!(ev.cost <= bound)) return ev.cost == ev.cost ? ev.cost : INFINITY; /* early exit, or NaN */
+    return ev.cost;
 }
 
 static double obj_f(const double *z, double bound, void *ctx) { return simulate(ctx, z, bound, NULL); }
@@ -152,25 +160,31 @@ static int obj_r(const double *z, double *r, void *ctx)
     return isfinite(simulate(ctx, z, INFINITY, r)) ? 0 : -1;
 }
 
+/* fit_curves's histories of one mass. */
+typedef struct {
+    int mi;
+    double sign, off;
+    double *a_g, *v_ms, *x_m;
+} curves_t;
+
+static int curves_sample(void *ctx, size_t i, lpm_state_t *s)
+{
+    curves_t *c = ctx;
+    if (c->a_g) c->a_g[i] = c->sign * s->acc[c->mi] / CS_G + c->off;
+    if (c->v_ms) c->v_ms[i] = c->sign * s->v[c->mi];
+    if (c->x_m) c->x_m[i] = c->sign * s->x[c->mi];
+    return 0;
+}
+
 int fit_curves(const model_t *m, const pulse_t *p, int mass, double sign, int substeps,
                double *a_g, double *v_ms, double *x_m)
 {
     model_sys_t sys;
     char err[128];
     if (model_build(m, &sys, err, sizeof err)) return -1;
-    lpm_state_t s;
-    cs_real v0[LPM_MAX_MASS];
-    for (int i = 0; i < LPM_MAX_MASS; i++) v0[i] = (cs_real)sys.v0_ms[i];
-    lpm_init(&s, &sys.lpm, v0);
     int mi = mass < 0 ? sys.sensor : mass;
-    double off = mi == sys.sensor ? sys.offset_g : 0;
-    if (sign == 0) sign = 1;
-    for (size_t i = 0; i < p->n; i++) {
-        if (i > 0) lpm_step(&s, &sys.lpm, (cs_real)p->dt_s, substeps > 1 ? substeps : 1);
-        if (a_g) a_g[i] = sign * s.acc[mi] / CS_G + off;
-        if (v_ms) v_ms[i] = sign * s.v[mi];
-        if (x_m) x_m[i] = sign * s.x[mi];
-    }
+    curves_t c = {mi, sign == 0 ? 1 : sign, mi == sys.sensor ? sys.offset_g : 0, a_g, v_ms, x_m};
+    sim_drive(&sys, p->dt_s, sim_pace_count(substeps), p->n, curves_sample, &c);
     return 0;
 }
 
@@ -223,7 +237,7 @@ static int setup(ctx_t *c, const fit_opts_t *o, char *err, size_t errlen)
         }
         if (o->ch[1]->n < c->n) c->n = o->ch[1]->n;
     }
-    c->substeps = o->substeps > 1 ? o->substeps : 1;
+    c->substeps = o->substeps; /* sim_pace_count: 0 = 1 */
     c->mass[0] = -1;
     c->mass[1] = 1;
     for (int ch = 0; ch < 2; ch++) {

@@ -7,6 +7,7 @@
 #include "fit/fit.h"
 #include "fit/metrics.h"
 #include "fit/validate.h"
+#include "models/sim_drive.h"
 #include "io/json_out.h"
 #include "lpm.h"
 #include "standards/j211.h"
@@ -107,6 +108,29 @@ static double correlation(const double *a, const double *b, size_t n)
     return saa > 0 && sbb > 0 ? sab / sqrt(saa * sbb) : NAN;
 }
 
+/* sim_drive's visitor: the channel's quantity at each sample into y. */
+typedef struct {
+    const model_sys_t *sys;
+    const val_chan_t *c;
+    int mi;
+    double *y;
+} pred_t;
+
+static int pred_sample(void *ctx, size_t i, lpm_state_t *s)
+{
+    pred_t *q = ctx;
+    const model_sys_t *sys = q->sys;
+    if (q->c->kind == VAL_ACCEL) {
+        q->y[i] = s->acc[q->mi] / CS_G + (q->mi == sys->sensor ? sys->offset_g : 0);
+    } else {
+        double on_barrier = 0;
+        for (int j = 0; j < sys->lpm.n_elem; j++)
+            if (sys->lpm.elem[j].b == LPM_GROUND) on_barrier += s->force[j];
+        q->y[i] = -on_barrier; /* on the vehicle, along its travel */
+    }
+    return 0;
+}
+
 int val_predict(const model_t *m, const val_chan_t *c, int substeps, double *pred, val_fig_t *f)
 {
     model_sys_t sys;
@@ -119,21 +143,8 @@ int val_predict(const model_t *m, const val_chan_t *c, int substeps, double *pre
         if (sys.mass_name[j] && !strcmp(sys.mass_name[j], c->mass)) { mi = j; f->own_mass = 1; }
     double *y = malloc(sizeof *y * c->n);
     if (!y) return -1;
-    lpm_state_t s;
-    cs_real v0[LPM_MAX_MASS];
-    for (int i = 0; i < LPM_MAX_MASS; i++) v0[i] = (cs_real)sys.v0_ms[i];
-    lpm_init(&s, &sys.lpm, v0);
-    for (size_t i = 0; i < c->n; i++) {
-        if (i > 0) lpm_step(&s, &sys.lpm, (cs_real)c->dt_s, substeps > 1 ? substeps : 1);
-        if (c->kind == VAL_ACCEL) {
-            y[i] = s.acc[mi] / CS_G + (mi == sys.sensor ? sys.offset_g : 0);
-        } else {
-            double on_barrier = 0;
-            for (int j = 0; j < sys.lpm.n_elem; j++)
-                if (sys.lpm.elem[j].b == LPM_GROUND) on_barrier += s.force[j];
-            y[i] = -on_barrier; /* on the vehicle, along its travel */
-        }
-    }
+    pred_t q = {&sys, c, mi, y};
+    sim_drive(&sys, c->dt_s, sim_pace_count(substeps), c->n, pred_sample, &q);
     if (j211_filter(y, y, c->n, 1 / c->dt_s, VAL_CFC, J211_SAE)) { free(y); return -1; }
     size_t km = peak_at(c->meas, c->n);
     if (c->kind == VAL_FORCE && c->meas[km] > 0) /* the channel reads compression positive */

@@ -52,6 +52,7 @@
 #include "models/model.h"
 #include "fit/pulse.h"
 #include "io/record.h"
+#include "numeric/opt.h"
 
 #define DIAG_CFC 60
 #define DIAG_SPLIT_HZ 40.0       /* residual above this is noise to a lumped model */
@@ -248,6 +249,30 @@ double diag_polish(model_t *m, const diag_pulse_t *p);
 
 /* Number of fitted (non-input) parameters. */
 int diag_n_free(const model_kind_t *k);
+
+/* ---- the search space of a fit (diagnose_fit.c) ------------------------- */
+
+/* The bounds the diagnosis searches parameter i of m in for pulse p: the
+ * kind's range, the knots' boxes (x1 in 5-45% of cm, x2 in 50-95%; the
+ * rate knots likewise over v0), and an extension's own. */
+void diag_param_bounds(const model_t *m, const diag_pulse_t *p, int i, double *lo, double *hi);
+
+/* The free parameters of m as a bounded search vector for the optimisers:
+ * x[j] = p[idx[j]], or its log for MP_LOG, within diag_param_bounds.
+ * MP_INPUT parameters and those with fixed[i] set (fixed may be NULL) stay. */
+typedef struct {
+    int n, idx[OPT_MAX_N], logp[OPT_MAX_N];
+    double lo[OPT_MAX_N], hi[OPT_MAX_N], x0[OPT_MAX_N];
+} diag_space_t;
+
+void diag_space(diag_space_t *s, const model_t *m, const diag_pulse_t *p, const unsigned char *fixed);
+
+/* Write the search vector x back into m's parameters. */
+void diag_space_apply(const diag_space_t *s, const double *x, model_t *m);
+
+/* A least-squares problem over space s for opt_lm: m residuals, budget
+ * evaluations, from s's start; the caller sets f and resid. */
+void diag_space_problem(opt_problem_t *pr, const diag_space_t *s, int m, void *ctx, long budget);
 
 /* ---- the diagnosis (diagnose.c) ----------------------------------------- */
 

@@ -11,6 +11,7 @@
  * in the eight knot values; solved over a grid of knot positions.
  */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "cs_real.h"
@@ -21,8 +22,6 @@
 #include "numeric/nnls.h"
 #include "numeric/opt.h"
 #include "models/sim_drive.h"
-#include "diagnose/ext/ext_restraint_slack.h"
-#include <stdio.h>
 
 #define G0 CS_G
 #define MAX_H_S 2e-5       /* integrator sub-step (stiff engine and barrier contacts) */
@@ -288,7 +287,6 @@ static void bounds(const model_t *m, const diag_pulse_t *p, int i, double *lo, d
     if (!strcmp(q->name, "engine_mass_kg")) *hi = fmin(*hi, 0.3 * m->p[PWLPM_MASS_KG]);
 }
 
-/* restraint_slack hook (ext_restraint_slack.h): the same bounds for its two-channel fit */
 void diag_param_bounds(const model_t *m, const diag_pulse_t *p, int i, double *lo, double *hi)
 {
     bounds(m, p, i, lo, hi);

@@ -26,7 +26,6 @@
 
 #include <stddef.h>
 #include "diagnose/diagnose.h"
-#include "numeric/opt.h"
 #include "io/record.h"
 
 #define OCC_DEFAULT_KG 78.0     /* Hybrid III 50th percentile */
@@ -65,25 +64,5 @@ void diag_occ_rebase(const struct diag_occ *o, diag_cand_t *c, int n_cand, size_
 /* The finding in words from o and the candidate's params v (slack_m,
  * restraint_frequency_hz, restraint_zeta, slack_taken_up_s). */
 void diag_occ_describe(const struct diag_occ *o, const double *v, char *buf, size_t len);
-
-/* Hook in diagnose_fit.c: the diagnosis's bounds of parameter i for pulse p. */
-void diag_param_bounds(const model_t *m, const diag_pulse_t *p, int i, double *lo, double *hi);
-
-/* The free parameters of m as a bounded search vector for the optimisers:
- * x[j] = p[idx[j]], or its log for MP_LOG, within diag_param_bounds.
- * MP_INPUT parameters and those with fixed[i] set (fixed may be NULL) stay. */
-typedef struct {
-    int n, idx[OPT_MAX_N], logp[OPT_MAX_N];
-    double lo[OPT_MAX_N], hi[OPT_MAX_N], x0[OPT_MAX_N];
-} diag_space_t;
-
-void diag_space(diag_space_t *s, const model_t *m, const diag_pulse_t *p, const unsigned char *fixed);
-
-/* Write the search vector x back into m's parameters. */
-void diag_space_apply(const diag_space_t *s, const double *x, model_t *m);
-
-/* A least-squares problem over space s for opt_lm: m residuals, budget
- * evaluations, from s's start; the caller sets f and resid. */
-void diag_space_problem(opt_problem_t *pr, const diag_space_t *s, int m, void *ctx, long budget);
 
 #endif

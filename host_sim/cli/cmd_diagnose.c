@@ -19,6 +19,7 @@
 #include "cli/run.h"
 #include "io/out.h"
 #include "diagnose/diagnose.h"
+#include "diagnose/ext.h"
 #include "diagnose/ext/ext_restraint_slack.h"
 #include "fit/world.h"
 #include "models/model_file.h"
@@ -169,14 +170,15 @@ static int write_models(const char *dir, const diag_result_t *r, char *err, size
     char path[1024], note[1200];
     if (out_dir_make(dir, err, errlen)) return -1;
     snprintf(path, sizeof path, "%s/base.model", dir);
-    /* the restraint_slack model holds the occupant itself; every other one
-     * was fitted with its load, which a model file does not carry */
+    /* a two-channel extension's model holds the occupant itself; every
+     * other one was fitted with its load, which a model file does not carry */
     const char *load = r->occ_load_kg > 0 ? "\n" DIAG_LOAD_NOTE " (not in this file)" : "";
+    const ext_t *e = ext_of(r->augmented.kind);
     snprintf(note, sizeof note, "crashsim diagnose: base model (pwlpm) fitted to the record%s", load);
     if (model_file_write(path, &r->base, note, err, errlen)) return -1;
     snprintf(path, sizeof path, "%s/augmented.model", dir);
     snprintf(note, sizeof note, "crashsim diagnose: finding %s\n%s%s", r->finding, r->explanation,
-             strcmp(r->finding, "restraint_slack") ? load : "");
+             e && e->needs_occupant ? "" : load);
     return model_file_write(path, &r->augmented, note, err, errlen);
 }
 

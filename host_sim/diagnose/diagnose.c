@@ -124,8 +124,8 @@ static void score(diag_cand_t *c, const ext_t *e, const diag_pulse_t *p, const s
         c->p_name[c->n_p] = e->kind->params[EXT_N_BASE + j].name;
         c->p_val[c->n_p++] = c->model.p[EXT_N_BASE + j];
     }
-    c->n_p += ext_derived(e, c->model.p, s->dmax_m, c->p_name + c->n_p, c->p_val + c->n_p,
-                          DIAG_MAX_EXT_P - c->n_p);
+    if (e->derived)
+        c->n_p += e->derived(c->model.p, s->dmax_m, c->p_name + c->n_p, c->p_val + c->n_p, DIAG_MAX_EXT_P - c->n_p);
     c->valid = 1;
     c->t_event = s->t_event;
     if (gain <= 0) { c->valid = 0; c->why_not = "no improvement"; }
@@ -158,27 +158,19 @@ static void score(diag_cand_t *c, const ext_t *e, const diag_pulse_t *p, const s
     }
 }
 
-/* Friction and a zero shift look alike: after separation the car moves
- * backward, and friction then reads as a constant of the same sign as a
- * shift; during contact the crush law absorbs most of either. So a friction
- * must explain the record better than the shift does, by the naming margin,
- * and a shift is named over a friction only by that margin too. */
-static void confusable(diag_cand_t *cand, int n)
+/* Look-alikes (ext_t.alike: a friction and a zero shift after separation)
+ * cannot be told apart by where they act, so each candidate c[i] of
+ * extension ce[i] counts only when it explains the record better than
+ * every look-alike does, by the naming margin. */
+static void confusable(diag_cand_t *c, const ext_t *const *ce, int n)
 {
-    diag_cand_t *fr = NULL, *off = NULL;
-    for (int i = 0; i < n; i++) {
-        if (!strcmp(cand[i].effect, "braking_friction")) fr = &cand[i];
-        if (!strcmp(cand[i].effect, "sensor_offset")) off = &cand[i];
-    }
-    if (!fr || !off) return;
-    if (fr->valid && !(fr->delta_ic < off->delta_ic + DIAG_DELTA_IC)) {
-        fr->valid = 0;
-        fr->why_not = "a zero shift explains it nearly as well";
-    }
-    if (off->valid && !(off->delta_ic < fr->delta_ic + DIAG_DELTA_IC)) {
-        off->valid = 0;
-        off->why_not = "a friction explains it nearly as well";
-    }
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++)
+            if (j != i && ce[i]->alike && ce[j]->alike == ce[i]->alike && c[i].valid &&
+                !(c[i].delta_ic < c[j].delta_ic + DIAG_DELTA_IC)) {
+                c[i].valid = 0;
+                c[i].why_not = ce[j]->alike_note;
+            }
 }
 
 /* The band below DIAG_SPLIT_HZ of residual x: its rms, the rms from there
@@ -211,31 +203,12 @@ static int cmp_cand(const void *a, const void *b)
     return (x->delta_ic > y->delta_ic) - (x->delta_ic < y->delta_ic);
 }
 
-static void describe(diag_result_t *r, const diag_cand_t *c, char *buf, size_t len)
+/* The finding in words (ext_t.describe). */
+static void describe(const diag_result_t *r, const diag_cand_t *c, char *buf, size_t len)
 {
-    const double *v = c->p_val;
-    if (!strcmp(c->effect, "unloading_hysteresis"))
-        snprintf(buf, len, "elastic-plastic unloading with an unloading stiffness %.1f times the loading one "
-                 "(permanent crush %.1f cm)", v[0], 100 * v[1]);
-    else if (!strcmp(c->effect, "secondary_mass_impact") && isnan(c->t_event))
-        snprintf(buf, len, "an engine mass of %.0f kg on %.1f Hz mounts that never reaches the barrier (gap over "
-                 "%.1f cm)", v[1], v[2], 100 * v[0]);
-    else if (!strcmp(c->effect, "secondary_mass_impact"))
-        snprintf(buf, len, "an engine mass of %.0f kg on %.1f Hz mounts striking the barrier after a %.1f cm gap",
-                 v[1], v[2], 100 * v[0]);
-    else if (!strcmp(c->effect, "sensor_offset"))
-        snprintf(buf, len, "an accelerometer zero shift of %+.2f g from impact on", v[0]);
-    else if (!strcmp(c->effect, "barrier_compliance"))
-        snprintf(buf, len, "a barrier face of %.0f kg on a %.1f Hz support", v[0], v[1]);
-    else if (!strcmp(c->effect, "compartment_compliance"))
-        snprintf(buf, len, "a compartment of %.0f kg joined to the front structure at %.1f Hz", v[0], v[1]);
-    else if (!strcmp(c->effect, "braking_friction"))
-        snprintf(buf, len, "a friction force mu*m*g with mu = %.2f", v[0]);
-    else if (!strcmp(c->effect, "restraint_slack") && r->occ) /* restraint_slack hook */
-        diag_occ_describe(r->occ, v, buf, len);
-    else
-        snprintf(buf, len, "%s", c->effect);
-    (void)r;
+    const ext_t *e = ext_of(c->model.kind);
+    if (e && e->describe) e->describe(c, r, buf, len);
+    else snprintf(buf, len, "%s", c->effect);
 }
 
 static void sentence(diag_result_t *r, const diag_pulse_t *p)
@@ -385,7 +358,7 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
     double ic_b0 = diag_ic(ssr_b0, n, n_eff_band, k0);
     score_t sk = {ra, ic0, r->n_eff, ic_b0, n_eff_band, t_end, w_ring, ra2, lo, &s};
     for (int i = 0; i < r->n_cand; i++) score(&r->cand[i], ce[i], p, &sk);
-    confusable(r->cand, r->n_cand);
+    confusable(r->cand, ce, r->n_cand);
     /* restraint_slack hook (ext_restraint_slack.h): two channels, its own base */
     if (p->occ_a_g && r->n_cand < DIAG_MAX_CAND && !diag_occ_candidate(&po, &occ_start, &r->cand[r->n_cand], &r->occ)) {
         diag_occ_rebase(r->occ, r->cand, r->n_cand, n, r->n_eff, ic0);

@@ -267,10 +267,10 @@ static double sumsq_fn(const double *x, double bound, void *ctx)
     return diag_ssr(&q->m, q->p, &q->s);
 }
 
-/* Bounds of parameter i of the model for this pulse (knot boxes apart). */
-static void bounds(const model_t *m, const diag_pulse_t *p, int i, double *lo, double *hi)
+void diag_param_bounds(const model_t *m, const diag_pulse_t *p, int i, double *lo, double *hi)
 {
     const model_param_t *q = &m->kind->params[i];
+    const ext_t *e = ext_of(m->kind);
     double cm = m->p[PWLPM_CM_M], v0 = p->v0_ms;
     *lo = q->lo;
     *hi = q->hi;
@@ -278,18 +278,7 @@ static void bounds(const model_t *m, const diag_pulse_t *p, int i, double *lo, d
     if (i == PWLPM_X2_M) { *lo = 0.50 * cm; *hi = 0.95 * cm; }
     if (i == PWLPM_V1_MS) { *lo = 0.05 * v0; *hi = 0.45 * v0; }
     if (i == PWLPM_V2_MS) { *lo = 0.50 * v0; *hi = 0.95 * v0; }
-    /* the passenger compartment is most of a car (the front structure with
-     * the engine is 20-50%): a light "compartment" on a spring is a sensor
-     * mount, not this extension. A stiff link leaves the compartment's share
-     * poorly determined, and ringing near the link's frequency pulls it
-     * light, so the fit may rest on this physical limit (diagnose.c) */
-    if (!strcmp(q->name, "compartment_mass_kg")) { *lo = fmax(*lo, 0.5 * m->p[PWLPM_MASS_KG]); *hi = fmin(*hi, 0.95 * m->p[PWLPM_MASS_KG]); }
-    if (!strcmp(q->name, "engine_mass_kg")) *hi = fmin(*hi, 0.3 * m->p[PWLPM_MASS_KG]);
-}
-
-void diag_param_bounds(const model_t *m, const diag_pulse_t *p, int i, double *lo, double *hi)
-{
-    bounds(m, p, i, lo, hi);
+    if (e && e->bounds && i >= EXT_N_BASE) e->bounds(i - EXT_N_BASE, m->p, lo, hi);
 }
 
 void diag_space(diag_space_t *s, const model_t *m, const diag_pulse_t *p, const unsigned char *fixed)
@@ -300,7 +289,7 @@ void diag_space(diag_space_t *s, const model_t *m, const diag_pulse_t *p, const 
         int j = s->n++;
         s->idx[j] = i;
         s->logp[j] = (m->kind->params[i].flags & MP_LOG) != 0;
-        bounds(m, p, i, &s->lo[j], &s->hi[j]);
+        diag_param_bounds(m, p, i, &s->lo[j], &s->hi[j]);
         double v = fmin(fmax(m->p[i], s->lo[j]), s->hi[j]);
         if (s->logp[j]) { s->lo[j] = log(s->lo[j]); s->hi[j] = log(s->hi[j]); v = log(v); }
         s->x0[j] = v;

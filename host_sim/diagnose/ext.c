@@ -1,16 +1,12 @@
-/* ext.c - the catalogue table and the extensions' derived figures. */
-#include <string.h>
+/* ext.c - the catalogue's table, built from its one list (ext/catalogue.h),
+ * and the model kinds it lends the registry (models/model.h). */
 #include "diagnose/ext.h"
+#include "diagnose/ext/catalogue.h"
 
-extern const ext_t ext_unloading_hysteresis, ext_secondary_mass_impact, ext_sensor_offset,
-    ext_barrier_compliance, ext_compartment_compliance, ext_braking_friction, ext_restraint_slack, ext_front_load_path;
-
-static const ext_t *const catalogue[] = {
-    &ext_unloading_hysteresis, &ext_secondary_mass_impact, &ext_sensor_offset,
-    &ext_barrier_compliance,   &ext_compartment_compliance, &ext_braking_friction,
-    &ext_restraint_slack, /* only with an occupant channel (ext_restraint_slack.h) */
-    &ext_front_load_path, /* fitted with an engine channel (crashsim fit --engine) */
-};
+#define DECLARE(name) extern const ext_t ext_##name;
+#define ENTRY(name) &ext_##name,
+EXT_CATALOGUE(DECLARE)
+static const ext_t *const catalogue[] = {EXT_CATALOGUE(ENTRY)};
 
 const ext_t *ext_at(int i)
 {
@@ -24,19 +20,14 @@ const ext_t *ext_of(const model_kind_t *k)
     return NULL;
 }
 
+const model_kind_t *model_catalogue_kind(int i)
+{
+    const ext_t *e = ext_at(i);
+    return e ? e->kind : NULL;
+}
+
 int ext_grid_start(int i, const double *share, int n_share, const double *f, int nf, double mass_kg, double *ext)
 {
     if (i < n_share * nf) { ext[0] = share[i / nf] * mass_kg; ext[1] = f[i % nf]; }
     return n_share * nf;
-}
-
-int ext_derived(const ext_t *e, const double *p, double dmax_m, const char **name, double *val, int max)
-{
-    if (e == &ext_unloading_hysteresis && max > 0) {
-        /* the unloading line through (dmax, F) reaches zero at dmax (1 - 1/ratio) */
-        name[0] = "permanent_crush_m";
-        val[0] = dmax_m * (1 - 1 / p[EXT_N_BASE]);
-        return 1;
-    }
-    return 0;
 }

@@ -1,16 +1,15 @@
 /* model.c - the registry of model kinds and the helpers their builders share.
  *
- * To add a kind: write host_sim/model_NAME.c defining
- * `const model_kind_t model_NAME` and add X(NAME) to MODEL_KINDS below.
+ * To add a kind: write models/model_NAME.c defining
+ * `const model_kind_t model_NAME` and add X(NAME) to MODEL_KINDS below. The
+ * diagnosis catalogue's kinds come from its own list (model_catalogue_kind).
  */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include "models/pwlpm.h"
 
-#define MODEL_KINDS(X) X(msd1) X(cubic) X(pwlpm) X(msd2) X(occupant) X(vtv) \
-    X(unloading_hysteresis) X(secondary_mass_impact) X(sensor_offset) X(barrier_compliance) \
-    X(compartment_compliance) X(braking_friction) X(restraint_slack) X(front_load_path) /* diagnosis catalogue, host_sim/ext_*.c */
+#define MODEL_KINDS(X) X(msd1) X(cubic) X(pwlpm) X(msd2) X(occupant) X(vtv)
 
 #define DECLARE(name) extern const model_kind_t model_##name;
 #define ENTRY(name) &model_##name,
@@ -18,16 +17,17 @@ MODEL_KINDS(DECLARE)
 static const model_kind_t *const kinds[] = {MODEL_KINDS(ENTRY)};
 #define N_KINDS ((int)(sizeof kinds / sizeof kinds[0]))
 
-const model_kind_t *model_kind(const char *name)
-{
-    for (int i = 0; i < N_KINDS; i++)
-        if (!strcmp(kinds[i]->name, name)) return kinds[i];
-    return NULL;
-}
-
 const model_kind_t *model_kind_at(int i)
 {
-    return i >= 0 && i < N_KINDS ? kinds[i] : NULL;
+    if (i < 0) return NULL;
+    return i < N_KINDS ? kinds[i] : model_catalogue_kind(i - N_KINDS);
+}
+
+const model_kind_t *model_kind(const char *name)
+{
+    for (int i = 0; model_kind_at(i); i++)
+        if (!strcmp(model_kind_at(i)->name, name)) return model_kind_at(i);
+    return NULL;
 }
 
 int model_param_index(const model_kind_t *k, const char *name)

@@ -4,7 +4,7 @@
  * augmented kinds) is a list of named parameters with physical bounds and a
  * builder that turns a parameter vector into an lpm_model_t for the firmware
  * integrator (firmware/lpm.h). Model files are `key = value` lines whose keys
- * are exactly these parameter names (host_sim/model_file.h); fitting searches
+ * are exactly these parameter names (models/model_file.h); fitting searches
  * the parameters not flagged MP_INPUT within [lo, hi].
  */
 #ifndef MODEL_H
@@ -64,8 +64,16 @@ const model_kind_t *model_kind(const char *name);
 /* Index of parameter `name` in kind k, or -1. */
 int model_param_index(const model_kind_t *k, const char *name);
 
-/* The registered kinds, for listing: the i-th (0-based), NULL past the end. */
+/* The registered kinds, for listing: the i-th (0-based), NULL past the end.
+ * The base kinds (model.c's MODEL_KINDS), then the diagnosis catalogue's. */
 const model_kind_t *model_kind_at(int i);
+
+/* The i-th kind of the diagnosis catalogue, NULL past the end. Declared
+ * here and defined by the catalogue (diagnose/ext.c) from its one list
+ * (diagnose/ext/catalogue.h): the registry learns the augmented kinds
+ * without a second registration and without models/ including a room above
+ * it; the linker joins the two. */
+const model_kind_t *model_catalogue_kind(int i);
 
 /* Build m's system: m->kind->build(m->p, ...). */
 int model_build(const model_t *m, model_sys_t *sys, char *err, unsigned long errlen);

@@ -155,40 +155,32 @@ int main(void)
     /* the same residual below the threshold (0.5 g < 2.5 * 0.25 g): no window */
     CHECK(diag_windows(ra, zero, zero, N, 1e-4, 0.25, 0.07, 0.12, scale, w, 4) == 0, "no window under the noise");
 
-    /* every extension starts with the pwlpm's own parameter table */
-    for (int i = 0; ext_at(i); i++) {
-        const model_kind_t *k = ext_at(i)->kind;
-        CHECK(k->n_params > EXT_N_BASE && model_pwlpm.n_params == EXT_N_BASE, "%s: parameter count", k->name);
-        for (int j = 0; j < EXT_N_BASE && j < model_pwlpm.n_params; j++)
-            CHECK(!strcmp(k->params[j].name, model_pwlpm.params[j].name) &&
-                      k->params[j].lo == model_pwlpm.params[j].lo && k->params[j].hi == model_pwlpm.params[j].hi &&
-                      k->params[j].flags == model_pwlpm.params[j].flags,
-                  "%s: parameter %d matches pwlpm's %s", k->name, j, model_pwlpm.params[j].name);
-    }
+    /* the catalogue's contract (every extension heads its parameters with
+     * the pwlpm's, ...): test_catalogue */
     /* the barrier's bent-back starts (ext.h adapt): the face's support kb in
      * series with the crush k must give back the rigid-barrier fit's secant
      * stiffness, 1 / (1/k + 1/kb) = k_eff, and the knots move to the crush
      * d = x k_eff / k; a support too soft for the fit (k_eff >= 0.75 kb)
      * caps k at 4 k_eff */
-    for (int i = 0; ext_at(i); i++) {
-        const ext_t *e = ext_at(i);
-        if (strcmp(e->kind->name, "barrier_compliance")) continue;
-        CHECK(e->adapt != NULL, "barrier_compliance has bent-back starts");
-        if (!e->adapt) break;
-        double q[EXT_N_BASE + 2] = {0}, ke[4] = {2e5, 4e5, 3e5, 9e5};
-        q[EXT_N_BASE] = 800;
-        q[EXT_N_BASE + 1] = 20;
-        double kb = 800 * pow(2 * M_PI * 20, 2); /* 1.26e7 N/m */
-        ke[3] = 0.8 * kb;
-        for (int j = 0; j < 4; j++) q[PWLPM_K1 + j] = ke[j];
-        q[PWLPM_X1_M] = 0.2;
-        q[PWLPM_X2_M] = 0.45;
-        e->adapt(q);
-        for (int j = 0; j < 3; j++)
-            CHECK_REL(1 / (1 / q[PWLPM_K1 + j] + 1 / kb), ke[j], 1e-12, "series pair gives k_eff back");
-        CHECK_REL(q[PWLPM_K4], 4 * ke[3], 1e-12, "too soft a support: k capped at 4 k_eff");
-        CHECK_REL(q[PWLPM_X1_M], 0.2 * ke[1] / q[PWLPM_K2], 1e-12, "x1 moves to the crush");
-        CHECK_REL(q[PWLPM_X2_M], 0.45 * ke[2] / q[PWLPM_K3], 1e-12, "x2 moves to the crush");
+    {
+        const ext_t *e = ext_of(model_kind("barrier_compliance"));
+        CHECK(e && e->adapt, "barrier_compliance has bent-back starts");
+        if (e && e->adapt) {
+            double q[EXT_N_BASE + 2] = {0}, ke[4] = {2e5, 4e5, 3e5, 9e5};
+            q[EXT_N_BASE] = 800;
+            q[EXT_N_BASE + 1] = 20;
+            double kb = 800 * pow(2 * M_PI * 20, 2); /* 1.26e7 N/m */
+            ke[3] = 0.8 * kb;
+            for (int j = 0; j < 4; j++) q[PWLPM_K1 + j] = ke[j];
+            q[PWLPM_X1_M] = 0.2;
+            q[PWLPM_X2_M] = 0.45;
+            e->adapt(q);
+            for (int j = 0; j < 3; j++)
+                CHECK_REL(1 / (1 / q[PWLPM_K1 + j] + 1 / kb), ke[j], 1e-12, "series pair gives k_eff back");
+            CHECK_REL(q[PWLPM_K4], 4 * ke[3], 1e-12, "too soft a support: k capped at 4 k_eff");
+            CHECK_REL(q[PWLPM_X1_M], 0.2 * ke[1] / q[PWLPM_K2], 1e-12, "x1 moves to the crush");
+            CHECK_REL(q[PWLPM_X2_M], 0.45 * ke[2] / q[PWLPM_K3], 1e-12, "x2 moves to the crush");
+        }
     }
     /* the barrier's moving support (ext.h support): a face of 600 kg on a
      * 20 Hz support (10% damping) under a force step F0 from t = 0 moves as

@@ -4,6 +4,7 @@
  * stops at 80 Hz: above it a barrier resonance looks like the structural
  * ringing every CFC 60 record carries, and fitting it would fit noise. */
 #include <math.h>
+#include <stdio.h>
 #include "diagnose/ext.h"
 
 #define ZETA 0.1
@@ -69,4 +70,12 @@ static void support(const double *ext, const double *force_n, size_t n, double d
     }
 }
 
-const ext_t ext_barrier_compliance = {&model_barrier_compliance, EXT_CONTACT, start, NULL, 0, adapt, support, 0};
+static void describe(const diag_cand_t *c, const diag_result_t *r, char *buf, size_t len)
+{
+    (void)r;
+    snprintf(buf, len, "a barrier face of %.0f kg on a %.1f Hz support", c->p_val[0], c->p_val[1]);
+}
+
+const ext_t ext_barrier_compliance = {
+    .kind = &model_barrier_compliance, .region = EXT_CONTACT, .start = start, .describe = describe,
+    .adapt = adapt, .support = support};

@@ -1,7 +1,7 @@
 /* ext_braking_friction.c - a retarding friction force mu*m*g opposing the
  * vehicle's motion (wheels braked or locked) from impact onward: a second
  * element from the vehicle to the ground with only Coulomb friction. */
-#include <string.h>
+#include <stdio.h>
 #include "diagnose/ext.h"
 
 static const model_param_t params[] = {PWLPM_PARAM_ROWS {"mu", 0, 1.5, 0}};
@@ -26,4 +26,15 @@ static int start(int i, double mass_kg, double dmax_m, double *ext)
     return 1;
 }
 
-const ext_t ext_braking_friction = {&model_braking_friction, EXT_ALL, start, NULL, 0, NULL, NULL, 0};
+static void describe(const diag_cand_t *c, const diag_result_t *r, char *buf, size_t len)
+{
+    (void)r;
+    snprintf(buf, len, "a friction force mu*m*g with mu = %.2f", c->p_val[0]);
+}
+
+/* After separation the car moves back, and a friction then reads as a
+ * constant of the same sign as a zero shift (ext_sensor_offset.c); during
+ * contact the crush law absorbs most of either. */
+const ext_t ext_braking_friction = {
+    .kind = &model_braking_friction, .region = EXT_ALL, .start = start, .describe = describe,
+    .alike = EXT_ALIKE_CONSTANT, .alike_note = "a friction explains it nearly as well"};

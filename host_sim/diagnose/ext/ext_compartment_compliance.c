@@ -53,4 +53,25 @@ static int start(int i, double mass_kg, double dmax_m, double *ext)
     return ext_grid_start(i, share, 3, f, 6, mass_kg, ext);
 }
 
-const ext_t ext_compartment_compliance = {&model_compartment_compliance, EXT_CONTACT, start, NULL, 0, NULL, NULL, 0};
+/* The passenger compartment is most of a car (the front structure with
+ * the engine is 20-50%): a light "compartment" on a spring is a sensor
+ * mount, not this extension. A stiff link leaves the compartment's share
+ * poorly determined, and ringing near the link's frequency pulls it light,
+ * so the fit may rest on this physical limit (MP_LIMIT_LO). */
+static void bounds(int j, const double *p, double *lo, double *hi)
+{
+    if (j != 0) return;
+    *lo = fmax(*lo, 0.5 * p[PWLPM_MASS_KG]);
+    *hi = fmin(*hi, 0.95 * p[PWLPM_MASS_KG]);
+}
+
+static void describe(const diag_cand_t *c, const diag_result_t *r, char *buf, size_t len)
+{
+    (void)r;
+    snprintf(buf, len, "a compartment of %.0f kg joined to the front structure at %.1f Hz", c->p_val[0],
+             c->p_val[1]);
+}
+
+const ext_t ext_compartment_compliance = {
+    .kind = &model_compartment_compliance, .region = EXT_CONTACT, .start = start, .describe = describe,
+    .bounds = bounds};

@@ -131,4 +131,13 @@ static int event(const model_sys_t *sys, const double *x)
     return x[1] > sys->lpm.elem[2].gap;
 }
 
-const ext_t ext_front_load_path = {&model_front_load_path, EXT_ALL, start, event, 0, adapt, NULL, 1};
+static void describe(const diag_cand_t *c, const diag_result_t *r, char *buf, size_t len)
+{
+    (void)r;
+    snprintf(buf, len, "an engine and front structure of %.0f%% of the mass stopped by the barrier through their own "
+             "crush element, pushing the compartment through the crush zone behind them", 100 * c->p_val[0]);
+}
+
+const ext_t ext_front_load_path = {
+    .kind = &model_front_load_path, .region = EXT_ALL, .start = start, .describe = describe, .event = event,
+    .adapt = adapt, .needs_engine = 1};

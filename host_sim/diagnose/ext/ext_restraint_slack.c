@@ -68,7 +68,15 @@ static int event(const model_sys_t *sys, const double *x)
     return x[1] - x[0] >= sys->lpm.elem[1].gap;
 }
 
-const ext_t ext_restraint_slack = {&model_restraint_slack, EXT_AFTER_EVENT, start, event, 1, NULL, NULL, 0};
+static void describe(const diag_cand_t *c, const diag_result_t *r, char *buf, size_t len)
+{
+    if (r->occ) diag_occ_describe(r->occ, c->p_val, buf, len);
+    else snprintf(buf, len, "%s", c->effect);
+}
+
+const ext_t ext_restraint_slack = {
+    .kind = &model_restraint_slack, .region = EXT_AFTER_EVENT, .start = start, .describe = describe,
+    .event = event, .needs_occupant = 1};
 
 int diag_occ_add(diag_pulse_t *p, const record_t *r, double occupant_kg, char *err, size_t errlen)
 {

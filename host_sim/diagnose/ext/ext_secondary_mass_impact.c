@@ -65,4 +65,25 @@ static int event(const model_sys_t *sys, const double *x)
     return x[1] > sys->lpm.elem[3].gap;
 }
 
-const ext_t ext_secondary_mass_impact = {&model_secondary_mass_impact, EXT_AFTER_EVENT, start, event, 0, NULL, NULL, 0};
+/* The engine and what rides with it is at most 30% of the car. */
+static void bounds(int j, const double *p, double *lo, double *hi)
+{
+    (void)lo;
+    if (j == 1) *hi = fmin(*hi, 0.3 * p[PWLPM_MASS_KG]);
+}
+
+static void describe(const diag_cand_t *c, const diag_result_t *r, char *buf, size_t len)
+{
+    const double *v = c->p_val;
+    (void)r;
+    if (isnan(c->t_event))
+        snprintf(buf, len, "an engine mass of %.0f kg on %.1f Hz mounts that never reaches the barrier (gap over "
+                 "%.1f cm)", v[1], v[2], 100 * v[0]);
+    else
+        snprintf(buf, len, "an engine mass of %.0f kg on %.1f Hz mounts striking the barrier after a %.1f cm gap",
+                 v[1], v[2], 100 * v[0]);
+}
+
+const ext_t ext_secondary_mass_impact = {
+    .kind = &model_secondary_mass_impact, .region = EXT_AFTER_EVENT, .start = start, .describe = describe,
+    .bounds = bounds, .event = event};

@@ -1,6 +1,7 @@
 /* ext_sensor_offset.c - an accelerometer zero shift from impact onward
  * (model_sys_t.offset_g): the record reads offset_g more than the body's
  * acceleration, which integrates into a velocity drift. */
+#include <stdio.h>
 #include "diagnose/ext.h"
 
 static const model_param_t params[] = {PWLPM_PARAM_ROWS {"offset_g", -20, 20, 0}};
@@ -24,4 +25,14 @@ static int start(int i, double mass_kg, double dmax_m, double *ext)
     return 2;
 }
 
-const ext_t ext_sensor_offset = {&model_sensor_offset, EXT_AFTER_SEP, start, NULL, 0, NULL, NULL, 0};
+static void describe(const diag_cand_t *c, const diag_result_t *r, char *buf, size_t len)
+{
+    (void)r;
+    snprintf(buf, len, "an accelerometer zero shift of %+.2f g from impact on", c->p_val[0]);
+}
+
+/* After separation a zero shift reads as a constant, like a friction while
+ * the car moves back (ext_braking_friction.c). */
+const ext_t ext_sensor_offset = {
+    .kind = &model_sensor_offset, .region = EXT_AFTER_SEP, .start = start, .describe = describe,
+    .alike = EXT_ALIKE_CONSTANT, .alike_note = "a zero shift explains it nearly as well"};

@@ -2,6 +2,7 @@
  * below the deepest crush the spring force falls along unloading_ratio times
  * the secant loading stiffness (firmware/lpm.h unload_ratio), so the vehicle
  * keeps a permanent crush and rebounds less. */
+#include <stdio.h>
 #include "diagnose/ext.h"
 
 static const model_param_t params[] = {PWLPM_PARAM_ROWS {"unloading_ratio", 1, 30, MP_LIMIT_LO}};
@@ -25,4 +26,22 @@ static int start(int i, double mass_kg, double dmax_m, double *ext)
     return 3;
 }
 
-const ext_t ext_unloading_hysteresis = {&model_unloading_hysteresis, EXT_AFTER_MC, start, NULL, 0, NULL, NULL, 0};
+/* The unloading line through (dmax, F) reaches zero at dmax (1 - 1/ratio). */
+static int derived(const double *p, double dmax_m, const char **name, double *val, int max)
+{
+    if (max < 1) return 0;
+    name[0] = "permanent_crush_m";
+    val[0] = dmax_m * (1 - 1 / p[EXT_N_BASE]);
+    return 1;
+}
+
+static void describe(const diag_cand_t *c, const diag_result_t *r, char *buf, size_t len)
+{
+    (void)r;
+    snprintf(buf, len, "elastic-plastic unloading with an unloading stiffness %.1f times the loading one "
+             "(permanent crush %.1f cm)", c->p_val[0], 100 * c->p_val[1]);
+}
+
+const ext_t ext_unloading_hysteresis = {
+    .kind = &model_unloading_hysteresis, .region = EXT_AFTER_MC, .start = start, .describe = describe,
+    .derived = derived};

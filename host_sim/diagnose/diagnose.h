@@ -15,7 +15,7 @@
  *      (filtered white noise is correlated over the filter's memory);
  *   4. locate windows where the smoothed residual exceeds the noise, name
  *      each window's crash phase and the quantity it shows most in;
- *   5. refit every catalogue extension (host_sim/ext_*.c) with the base
+ *   5. refit every catalogue extension (diagnose/ext/, ext.h) with the base
  *      parameters free and score it by BIC on N_eff; a candidate counts only
  *      when the fit improves where its physics acts (after maximum crush,
  *      after the gap closes or, when it never closes, during contact, where
@@ -175,7 +175,7 @@ typedef struct {
     double low_ratio;       /* diag_low_ratio_cfc at DIAG_SPLIT_HZ */
     double mid_ratio;       /* diag_mid_ratio_cfc from DIAG_SPLIT_HZ to DIAG_MID_HZ */
     int mount;              /* models carry the sensor mount's term (diag_simulate) */
-    pulse_t cal;            /* the same window prepared for fit.h (host_sim/pulse.h) */
+    pulse_t cal;            /* the same window prepared for fit.h (fit/pulse.h) */
     int has_cal;
     /* restraint_slack hook (ext_restraint_slack.h): the occupant channel on
      * the same grid, NULL without --occupant */

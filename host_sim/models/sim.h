@@ -1,12 +1,12 @@
 /* sim.h - run a built model (model_sys_t) with the firmware integrator and
  * summarise the crash it makes (host analysis).
  *
- * Integration: firmware/lpm.h's semi-implicit Euler at h = dt_s / substeps;
- * histories are kept every dt_s (sample i at t = i dt_s, sample 0 the
- * impact). The run ends at t_end_s, or (t_end_s = 0) automatically: when
- * every mass has passed its maximum crush and the contact (elem[0]) has
- * separated after loading, plus 10% (at least 10 ms) of free flight for the
- * histories; at most SIM_T_MAX_S.
+ * Integration: firmware/lpm.h's semi-implicit Euler at h = dt_s / substeps
+ * (sim_drive, models/sim_drive.h); histories are kept every dt_s (sample i
+ * at t = i dt_s, sample 0 the impact). The run ends at t_end_s, or
+ * (t_end_s = 0) automatically: when every mass has passed its maximum
+ * crush and the contact (elem[0]) has separated after loading, plus 10% (at
+ * least 10 ms) of free flight for the histories; at most SIM_T_MAX_S.
  *
  * Summary, per mass, along its own direction of travel:
  *   max_crush_m, t_max_crush_s  the largest displacement and its time. With a

@@ -128,8 +128,10 @@ static void scoring(void)
                 CHECK(name[j] && *name[j] && isfinite(val[j]), "%s: derived %d named and finite", k->name, j);
             CHECK(e->derived(m.p, DMAX, name, val, 0) == 0, "%s: derives nothing into no room", k->name);
         }
-        CHECK(own + n_derived <= DIAG_MAX_EXT_P, "%s: %d parameters and %d derived fit a candidate", k->name, own,
-              n_derived);
+        /* a candidate of the one-channel diagnosis holds its values; an
+         * extension fitted only with an engine channel is never one */
+        CHECK(e->needs_engine || own + n_derived <= DIAG_MAX_EXT_P, "%s: %d parameters and %d derived fit a candidate",
+              k->name, own, n_derived);
         if (e->alike) {
             int mates = 0;
             for (int j = 0; ext_at(j); j++) mates += j != i && ext_at(j)->alike == e->alike;

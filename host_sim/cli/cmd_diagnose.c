@@ -228,6 +228,8 @@ int cmd_diagnose(int argc, char **argv)
     }
     diag_pulse_t p;
     rc = diag_pulse_make(&p, &rec, mass, v0, err, sizeof err);
+    p.rigid_barrier = !rc && rec.setup.test != REC_TEST_VEHICLE &&
+                      (rec.setup.barrier == REC_BARRIER_RIGID || rec.setup.barrier == REC_BARRIER_LOADCELL);
     sev_result_t sev;    /* the report reads the figures beside the diagnosis */
     sev_opts_t so;
     sev_opts_default(&so);

@@ -257,7 +257,11 @@ static void sentence(diag_result_t *r, const diag_pulse_t *p)
                  "it (best delta BIC %.1f)", where, r->rmse_base_g, r->sigma_g,
                  r->n_cand ? r->cand[0].delta_ic : 0.0);
     }
-    (void)p;
+    if (p->rigid_barrier) {
+        size_t n = strlen(r->explanation);
+        snprintf(r->explanation + n, sizeof r->explanation - n,
+                 "; the barrier is rigid (the test's set-up), so its compliance was not tested");
+    }
 }
 
 int diagnose(const diag_pulse_t *p, diag_result_t *r)
@@ -281,6 +285,7 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
         const ext_t *e = ext_at(i);
         diag_cand_t *c = &r->cand[r->n_cand];
         if (e->needs_occupant || e->needs_engine) continue;
+        if (e->barrier && p->rigid_barrier) continue;   /* the test's set-up: a wall without a face of its own */
         memset(c, 0, sizeof *c);
         c->effect = e->kind->name;
         if (diag_fit_ext(&c->model, e->kind, &r->base, p)) continue;

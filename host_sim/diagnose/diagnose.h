@@ -185,6 +185,8 @@ typedef struct {
     int occ_load;           /* the vehicle's models carry that load (diag_simulate) */
     const model_t *start;   /* NULL, or one more start for its kind's fit
                                (diag_fit_base, diag_fit_ext; diagnose --start) */
+    int rigid_barrier;      /* the test's set-up: a rigid wall (with or without load cells), so an
+                               extension that is the barrier's own physics (ext_t.barrier) is not tried */
 } diag_pulse_t;
 
 /* Prepare the pulse from channel 0 of r. Returns 0 or -1 with err. */

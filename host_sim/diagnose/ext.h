@@ -90,6 +90,8 @@ typedef struct ext {
     void (*support)(const double *ext, const double *force_n, size_t n, double dt_s, double *x, double *v);
     int needs_engine;           /* two channels, the vehicle's and its engine's (mass 1): fitted by
                                    `crashsim fit --engine`, not offered to the one-channel diagnosis */
+    int barrier;                /* the physics is the barrier's own: not tried on a rigid barrier
+                                   (diag_pulse_t.rigid_barrier, the test's set-up) */
 } ext_t;
 
 /* Fit extension e (not one that needs the occupant) to the channels of o as

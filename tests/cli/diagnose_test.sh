@@ -103,4 +103,26 @@ PY
 grep -q "then its fit searched further" "$tmp/rep40/index.html" && pass \
     || flunk "case 40: the report does not say the fit was searched further"
 
+# The test's set-up as a prior: NHTSA 10146's header says BARRIER R|LCB (a
+# rigid load-cell wall), so the barrier's own compliance is not tried, the
+# explanation says so, and the four crossmember channels of the one car
+# (left, right and their twins) give one finding. The same samples as a CSV
+# (no set-up) with --barrier rigid: the prior is the option's too.
+full=tests/data/nhtsa-10146-full/v10146.EV5
+for c in 93 94 99 100; do
+    $bin diagnose $full --channel $c --json >"$tmp/n$c.json" 2>"$tmp/n$c.err" && pass || flunk "diagnose curve $c: $(cat "$tmp/n$c.err")"
+done
+python3 - "$tmp" <<'PY' && pass || flunk "NHTSA 10146 crossmembers on a rigid wall"
+import json, sys
+d = {c: json.load(open("%s/n%d.json" % (sys.argv[1], c))) for c in (93, 94, 99, 100)}
+f = {c: d[c]["finding"] for c in d}
+bad = [c for c in d if f[c] == "barrier_compliance" or "the barrier is rigid" not in d[c]["explanation"]]
+if bad or len(set(f.values())) != 1:
+    print("findings %s; no rigid-wall prior on %s" % (f, bad)); sys.exit(1)
+PY
+awk -F'\t' 'BEGIN { print "time_s,accel_g" } { print $1 "," $2 }' tests/data/nhtsa-10146-full/v10146.094 >"$tmp/c94.csv"
+$bin diagnose "$tmp/c94.csv" --mass 1719 --v0 57.09 --barrier rigid --json >"$tmp/c94.json" 2>"$tmp/c94.err"
+grep -q '"finding": "barrier_compliance"' "$tmp/c94.json" && flunk "CSV of curve 94 with --barrier rigid: barrier_compliance" || pass
+grep -q "the barrier is rigid" "$tmp/c94.json" && pass || flunk "CSV of curve 94 with --barrier rigid: $(cat "$tmp/c94.err")"
+
 done_checks diagnose_test

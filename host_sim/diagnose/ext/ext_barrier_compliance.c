@@ -78,4 +78,4 @@ static void describe(const diag_cand_t *c, const diag_result_t *r, char *buf, si
 
 const ext_t ext_barrier_compliance = {
     .kind = &model_barrier_compliance, .region = EXT_CONTACT, .start = start, .describe = describe,
-    .adapt = adapt, .support = support};
+    .adapt = adapt, .support = support, .barrier = 1};

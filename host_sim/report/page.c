@@ -69,12 +69,13 @@ void page_warn(page_t *pg, const char *fmt, ...)
     va_end(ap);
 }
 
-/* The "|"-separated cells of s as <tag> elements. */
+/* The tab-separated cells of s as <tag> elements (a tab, not "|": EV5
+ * header fields such as `R|LCB` hold bars). */
 static void cells(FILE *f, const char *s, const char *tag)
 {
     fprintf(f, "<tr>");
     for (;;) {
-        const char *bar = strchr(s, '|');
+        const char *bar = strchr(s, '\t');
         size_t n = bar ? (size_t)(bar - s) : strlen(s);
         char cell[512];
         snprintf(cell, sizeof cell, "%.*s", (int)n, s);

@@ -40,8 +40,8 @@ int page_open(page_t *pg, const char *dir, const char *cmd, const char *title, c
 void page_plot(page_t *pg, const svg_plot_t *p);
 
 /* Text: a heading, a paragraph (plain text, escaped), a warning (a red box),
- * and tables: page_table opens one with its column heads ("|"-separated; NULL: none),
- * page_row adds a row of cells ("|"-separated, printf-formatted, escaped),
+ * and tables: page_table opens one with its column heads (tab-separated; NULL: none),
+ * page_row adds a row of cells (tab-separated, printf-formatted, escaped),
  * page_table_end closes it. */
 void page_h2(page_t *pg, const char *heading);
 void page_p(page_t *pg, const char *fmt, ...)

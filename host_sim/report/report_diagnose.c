@@ -19,11 +19,11 @@ static void severity_brief(page_t *pg, const sev_result_t *s)
                 {"time of max crush", "s", &s->t_max_crush_s}, {"rebound", "km/h", &s->rebound_kmh},
                 {"peak (CFC 60)", "g", &s->peak_g}, {"THIV", "km/h", &s->thiv_kmh}};
     page_h2(pg, "Severity of the record");
-    page_table(pg, "figure|value|note");
+    page_table(pg, "figure\tvalue\tnote");
     for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
         char c[64];
         rpt_fig_cell(c, sizeof c, rows[i].f, rows[i].unit);
-        page_row(pg, "%s|%s|%s", rows[i].name, c, rows[i].f->why ? rows[i].f->why : "");
+        page_row(pg, "%s\t%s\t%s", rows[i].name, c, rows[i].f->why ? rows[i].f->why : "");
     }
     page_table_end(pg);
 }
@@ -56,17 +56,17 @@ int report_diagnose(const char *dir, const rpt_id_t *id, const sev_result_t *s, 
     rpt_identity(&pg, id);
     if (s) severity_brief(&pg, s);
     page_h2(&pg, "Fit before and after");
-    page_table(&pg, "|RMSE a (g)|RMSE v (km/h)|RMSE x (cm)|SG M %|SG P %|SG C %|ANOVA mean %|ANOVA std %");
+    page_table(&pg, "\tRMSE a (g)\tRMSE v (km/h)\tRMSE x (cm)\tSG M %\tSG P %\tSG C %\tANOVA mean %\tANOVA std %");
     for (int i = 0; i < 2; i++)
-        page_row(&pg, "%s|%.3f|%.3f|%.3f|%.2f|%.2f|%.2f|%.2f|%.2f", i ? "after" : "before", m[i]->rmse_accel_g,
+        page_row(&pg, "%s\t%.3f\t%.3f\t%.3f\t%.2f\t%.2f\t%.2f\t%.2f\t%.2f", i ? "after" : "before", m[i]->rmse_accel_g,
                  m[i]->rmse_vel_kmh, m[i]->rmse_disp_cm, m[i]->sg_m, m[i]->sg_p, m[i]->sg_c, m[i]->anova_mean,
                  m[i]->anova_std);
     page_table_end(&pg);
     page_h2(&pg, "Candidates");
-    page_table(&pg, "effect|delta BIC|RMSE a (g)|note");
+    page_table(&pg, "effect\tdelta BIC\tRMSE a (g)\tnote");
     for (int i = 0; i < r->n_cand; i++) {
         char note[160];
-        page_row(&pg, "%s|%.2f|%.3f|%s", r->cand[i].effect, r->cand[i].delta_ic, r->cand[i].rmse_g,
+        page_row(&pg, "%s\t%.2f\t%.3f\t%s", r->cand[i].effect, r->cand[i].delta_ic, r->cand[i].rmse_g,
                  diag_cand_note(&r->cand[i], note, sizeof note));
     }
     page_table_end(&pg);

@@ -24,7 +24,7 @@ void rpt_params(page_t *pg, const char *heading, const model_t *m, const double 
     const model_kind_t *k = m->kind;
     char on[512] = "";
     page_h2(pg, heading);
-    page_table(pg, "parameter|value|lower bound|upper bound|note");
+    page_table(pg, "parameter\tvalue\tlower bound\tupper bound\tnote");
     for (int i = 0; i < k->n_params; i++) {
         const model_param_t *q = &k->params[i];
         int input = free_mask ? !(free_mask >> i & 1) : (q->flags & MP_INPUT) != 0;
@@ -32,8 +32,8 @@ void rpt_params(page_t *pg, const char *heading, const model_t *m, const double 
         int at = input ? 0 : rpt_on_bound(m->p[i], a, b, (q->flags & MP_LOG) != 0);
         const char *note = input ? (q->flags & MP_INPUT ? "input" : "fixed") : at < 0 ? "ON LOWER BOUND"
                                  : at > 0 ? "ON UPPER BOUND" : "";
-        if (input && !isfinite(a)) page_row(pg, "%s|%.6g|||%s", q->name, m->p[i], note);
-        else page_row(pg, "%s|%.6g|%.6g|%.6g|%s", q->name, m->p[i], a, b, note);
+        if (input && !isfinite(a)) page_row(pg, "%s\t%.6g\t\t\t%s", q->name, m->p[i], note);
+        else page_row(pg, "%s\t%.6g\t%.6g\t%.6g\t%s", q->name, m->p[i], a, b, note);
         if (at) snprintf(on + strlen(on), sizeof on - strlen(on), "%s%s (%s)", *on ? ", " : "", q->name,
                          at < 0 ? "lower" : "upper");
     }
@@ -74,12 +74,12 @@ int report_fit(const char *dir, const rpt_id_t *id, const pulse_t *p, const fit_
     const metrics_t *mt = &res->metrics[0];
     page_h2(&pg, "Fit");
     page_table(&pg, NULL);
-    page_row(&pg, "model|%s", res->model.kind->name);
-    page_row(&pg, "window|0 to %.4g s, CFC %d, %zu samples (N_eff %.0f)", p->t_end_s, p->cfc, p->n, p->n_eff);
-    page_row(&pg, "RMSE|%.4g g, %.4g km/h, %.4g cm", mt->rmse_accel_g, mt->rmse_vel_kmh, mt->rmse_disp_cm);
-    page_row(&pg, "Sprague-Geers|M %.3g%%, P %.3g%%, C %.3g%%", mt->sg_m, mt->sg_p, mt->sg_c);
-    page_row(&pg, "ANOVA|mean %.3g%%, std %.3g%%", mt->anova_mean, mt->anova_std);
-    page_row(&pg, "search|%ld evaluations, %d free parameters", res->evals, res->n_free);
+    page_row(&pg, "model\t%s", res->model.kind->name);
+    page_row(&pg, "window\t0 to %.4g s, CFC %d, %zu samples (N_eff %.0f)", p->t_end_s, p->cfc, p->n, p->n_eff);
+    page_row(&pg, "RMSE\t%.4g g, %.4g km/h, %.4g cm", mt->rmse_accel_g, mt->rmse_vel_kmh, mt->rmse_disp_cm);
+    page_row(&pg, "Sprague-Geers\tM %.3g%%, P %.3g%%, C %.3g%%", mt->sg_m, mt->sg_p, mt->sg_c);
+    page_row(&pg, "ANOVA\tmean %.3g%%, std %.3g%%", mt->anova_mean, mt->anova_std);
+    page_row(&pg, "search\t%ld evaluations, %d free parameters", res->evals, res->n_free);
     page_table_end(&pg);
     rpt_params(&pg, "Parameters (bounds of the search)", &res->model, res->lo, res->hi, free_mask);
     double dt = p->dt_s * 1e3;
@@ -123,9 +123,9 @@ int report_simulate(const char *dir, const char *source, const model_t *m, const
     rpt_id_t id = {source, NULL};
     rpt_identity(&pg, &id);
     page_h2(&pg, "Crash summary");
-    page_table(&pg, "mass|max crush|time|rebound");
+    page_table(&pg, "mass\tmax crush\ttime\trebound");
     for (int k = 0; k < r->n_mass; k++)
-        page_row(&pg, "%s|%.4f m|%.4f s|%.3f km/h", r->mass[k].name, r->mass[k].max_crush_m, r->mass[k].t_max_crush_s,
+        page_row(&pg, "%s\t%.4f m\t%.4f s\t%.3f km/h", r->mass[k].name, r->mass[k].max_crush_m, r->mass[k].t_max_crush_s,
                  r->mass[k].rebound_kmh);
     page_table_end(&pg);
     if (r->t_separation_s >= 0) page_p(&pg, "ASI %.3f; contact ends at %.4f s.", r->asi, r->t_separation_s);
@@ -159,8 +159,8 @@ int report_predict(const char *dir, const char *source, const model_t *m, int n,
     rpt_id_t id = {source, NULL};
     rpt_identity(&pg, &id);
     page_h2(&pg, "Prediction");
-    page_table(&pg, "impact speed|max crush|time of max crush|ASI");
-    for (int k = 0; k < n; k++) page_row(&pg, "%.1f km/h|%.4f m|%.1f ms|%.3f", v0_kmh[k], c[k], t[k], q[k]);
+    page_table(&pg, "impact speed\tmax crush\ttime of max crush\tASI");
+    for (int k = 0; k < n; k++) page_row(&pg, "%.1f km/h\t%.4f m\t%.1f ms\t%.3f", v0_kmh[k], c[k], t[k], q[k]);
     page_table_end(&pg);
     rpt_params(&pg, "Parameters (physical bounds of the kind)", m, NULL, NULL, 0);
     svg_series_t sc = {v0_kmh, c, (size_t)n, 0, 0, "max crush", colors[0], 1};
@@ -192,13 +192,13 @@ int report_batch(const char *dir, const rpt_row_t *rows, int n, char *err, size_
     if (page_open(&pg, dir, "batch", "a test series", err, errlen)) { free(buf); return -1; }
     if (failed) page_warn(&pg, "%d of %d rows did not give their figures (their status says why).", failed, n);
     page_h2(&pg, "The series");
-    page_table(&pg, "row|file|channel|v0|ASI|delta-V|max crush|OLC|status");
+    page_table(&pg, "row\tfile\tchannel\tv0\tASI\tdelta-V\tmax crush\tOLC\tstatus");
     for (int i = 0; i < n; i++) {
         char cell[5][32];
         const double val[5] = {v[i], q[i], dv[i], c[i], o[i]};
         for (int j = 0; j < 5; j++)
             if (isfinite(val[j])) snprintf(cell[j], sizeof cell[j], "%.4g", val[j]); else snprintf(cell[j], sizeof cell[j], "-");
-        page_row(&pg, "%d|%s|%s|%s km/h|%s|%s km/h|%s m|%s g|%s", i + 1, rows[i].file, rows[i].channel, cell[0], cell[1],
+        page_row(&pg, "%d\t%s\t%s\t%s km/h\t%s\t%s km/h\t%s m\t%s g\t%s", i + 1, rows[i].file, rows[i].channel, cell[0], cell[1],
                  cell[2], cell[3], cell[4], rows[i].status);
     }
     page_table_end(&pg);

@@ -16,22 +16,22 @@ void rpt_identity(page_t *pg, const rpt_id_t *id)
 {
     page_h2(pg, "Test");
     page_table(pg, NULL);
-    page_row(pg, "file|%s", id->source);
+    page_row(pg, "file\t%s", id->source);
     const record_t *r = id->rec;
     if (r) {
         char setup[400];
-        page_row(pg, "test|%s", r->name);
-        page_row(pg, "set-up|%s", record_setup_text(r, setup, sizeof setup));
+        page_row(pg, "test\t%s", r->name);
+        page_row(pg, "set-up\t%s", record_setup_text(r, setup, sizeof setup));
         if (*r->chan.code || *r->chan.what)
-            page_row(pg, "channel|%s %s (%s)%s", r->chan.code, r->chan.what, r->chan.unit,
+            page_row(pg, "channel\t%s %s (%s)%s", r->chan.code, r->chan.what, r->chan.unit,
                      r->axes >= 3 ? " with its y and z" : "");
-        page_row(pg, "samples|%zu at %.6g Hz, t = %.6g to %.6g s", r->n, 1.0 / r->dt_s, r->t0_s,
+        page_row(pg, "samples\t%zu at %.6g Hz, t = %.6g to %.6g s", r->n, 1.0 / r->dt_s, r->t0_s,
                  record_time(r, r->n ? r->n - 1 : 0));
-        if (r->missing) page_row(pg, "missing samples|%zu (interpolated)", r->missing);
-        if (r->mass_kg > 0) page_row(pg, "vehicle mass|%.6g kg", r->mass_kg);
-        else page_row(pg, "vehicle mass|unknown");
-        if (r->v0_kmh > 0) page_row(pg, "impact speed|%.6g km/h", r->v0_kmh);
-        else page_row(pg, "impact speed|unknown");
+        if (r->missing) page_row(pg, "missing samples\t%zu (interpolated)", r->missing);
+        if (r->mass_kg > 0) page_row(pg, "vehicle mass\t%.6g kg", r->mass_kg);
+        else page_row(pg, "vehicle mass\tunknown");
+        if (r->v0_kmh > 0) page_row(pg, "impact speed\t%.6g km/h", r->v0_kmh);
+        else page_row(pg, "impact speed\tunknown");
     }
     page_table_end(pg);
     if (r && *r->warn) page_warn(pg, "%s", r->warn);
@@ -94,12 +94,12 @@ static void severity_table(page_t *pg, const sev_result_t *s)
     sev_row_t rows[SEV_MAX_ROWS];
     int n = sev_rows(s, rows);
     page_h2(pg, s->asi_method == 2010 ? "Severity (EN 1317-1:2010 ASI)" : "Severity (EN 1317-1:1998 ASI)");
-    page_table(pg, "figure|value|CFC|note");
+    page_table(pg, "figure\tvalue\tCFC\tnote");
     for (int i = 0; i < n; i++) {
         char v[64];
         rpt_fig_cell(v, sizeof v, rows[i].fig, rows[i].unit);
-        page_row(pg, "%s|%s|%d|%s", rows[i].key, v, rows[i].cfc, rows[i].fig->why ? rows[i].fig->why : "");
-        if (i == 0) page_row(pg, "asi_class|%s||", s->asi_class ? s->asi_class : "-");
+        page_row(pg, "%s\t%s\t%d\t%s", rows[i].key, v, rows[i].cfc, rows[i].fig->why ? rows[i].fig->why : "");
+        if (i == 0) page_row(pg, "asi_class\t%s\t\t", s->asi_class ? s->asi_class : "-");
     }
     page_table_end(pg);
     if (s->asi_clamped)
@@ -150,22 +150,22 @@ int report_replay(const char *dir, const rpt_id_t *id, const rpt_logger_t *lg, c
         page_warn(&pg, "the logger saw no event in this record.");
     } else {
         char c[64];
-        page_table(&pg, "figure|logger|standard (severity)");
-        page_row(&pg, "first contact|%.4f s|", lg->trigger_time_s);
+        page_table(&pg, "figure\tlogger\tstandard (severity)");
+        page_row(&pg, "first contact\t%.4f s\t", lg->trigger_time_s);
         rpt_fig_cell(c, sizeof c, &s.asi, "");
-        page_row(&pg, "ASI|%.4g (class %s)|%s (class %s)", lg->asi, lg->asi_class, c, s.asi_class ? s.asi_class : "-");
+        page_row(&pg, "ASI\t%.4g (class %s)\t%s (class %s)", lg->asi, lg->asi_class, c, s.asi_class ? s.asi_class : "-");
         rpt_fig_cell(c, sizeof c, &s.delta_v_kmh, "km/h");
-        page_row(&pg, "delta-V|%.4g km/h|%s", lg->delta_v_kmh, c);
+        page_row(&pg, "delta-V\t%.4g km/h\t%s", lg->delta_v_kmh, c);
         rpt_fig_cell(c, sizeof c, &s.max_crush_m, "m");
-        if (isfinite(lg->max_crush_m)) page_row(&pg, "max crush|%.4g m|%s", lg->max_crush_m, c);
-        else page_row(&pg, "max crush|unknown (no impact speed)|%s", c);
+        if (isfinite(lg->max_crush_m)) page_row(&pg, "max crush\t%.4g m\t%s", lg->max_crush_m, c);
+        else page_row(&pg, "max crush\tunknown (no impact speed)\t%s", c);
         rpt_fig_cell(c, sizeof c, &s.t_max_crush_s, "s");
-        if (isfinite(lg->t_max_crush_s)) page_row(&pg, "time of max crush|%.4f s|%s", lg->t_max_crush_s, c);
+        if (isfinite(lg->t_max_crush_s)) page_row(&pg, "time of max crush\t%.4f s\t%s", lg->t_max_crush_s, c);
         rpt_fig_cell(c, sizeof c, &s.rebound_kmh, "km/h");
-        if (isfinite(lg->rebound_kmh)) page_row(&pg, "rebound|%.4g km/h|%s", lg->rebound_kmh, c);
+        if (isfinite(lg->rebound_kmh)) page_row(&pg, "rebound\t%.4g km/h\t%s", lg->rebound_kmh, c);
         rpt_fig_cell(c, sizeof c, &s.peak180_g, "g");
-        page_row(&pg, "peak (CFC 180)|%.4g g at %.4f s|%s", lg->peak_g, lg->t_peak_s, c);
-        page_row(&pg, "faulty samples|%u (%u in the event)|", lg->faults, lg->event_faults);
+        page_row(&pg, "peak (CFC 180)\t%.4g g at %.4f s\t%s", lg->peak_g, lg->t_peak_s, c);
+        page_row(&pg, "faulty samples\t%u (%u in the event)\t", lg->faults, lg->event_faults);
         page_table_end(&pg);
     }
     svg_mark_t trig = {lg->trigger_time_s * 1e3, 0.0, "logger's first contact"};
@@ -185,7 +185,7 @@ int report_filter(const char *dir, const rpt_id_t *id, int cfc, double *const fi
     rpt_identity(&pg, id);
     page_h2(&pg, "Filter");
     page_p(&pg, "SAE J211-1 phaseless CFC %d on every channel, on the record's time base.", cfc);
-    page_table(&pg, "channel|raw peak|filtered peak|time of filtered peak");
+    page_table(&pg, "channel\traw peak\tfiltered peak\ttime of filtered peak");
     double t0 = r->t0_s * 1e3, dt = r->dt_s * 1e3;
     char label[32];
     snprintf(label, sizeof label, "CFC %d", cfc);
@@ -196,7 +196,7 @@ int report_filter(const char *dir, const rpt_id_t *id, int cfc, double *const fi
             if (fabs(r->ch[c][i]) > fabs(r->ch[c][ir])) ir = i;
             if (fabs(filtered[c][i]) > fabs(filtered[c][jf])) jf = i;
         }
-        page_row(&pg, "%s|%.5g %s|%.5g %s|%.5f s", names[c], r->ch[c][ir], units[c], filtered[c][jf], units[c],
+        page_row(&pg, "%s\t%.5g %s\t%.5g %s\t%.5f s", names[c], r->ch[c][ir], units[c], filtered[c][jf], units[c],
                  record_time(r, jf));
         svg_series_t s[2] = {{NULL, r->ch[c], r->n, t0, dt, "raw", C_RAW, 0},
                              {NULL, filtered[c], r->n, t0, dt, label, C_180, 0}};

@@ -66,6 +66,8 @@ grep -q "NCAP - 2018 TOYOTA CAMRY" "$tmp/severity/index.html" && grep -q ">asi_c
     && grep -q "57.09 km/h" "$tmp/severity/index.html" && pass || flunk "severity page: the test's identity and figures"
 grep -q "50 ms window of the maximum" "$tmp/severity/index.html" && pass || flunk "severity page: the ASI window marked"
 grep -q "The logger's figures beside the standard's" "$tmp/replay/index.html" && pass || flunk "replay page: logger and standard"
+# the set-up's header text keeps its bars (BARRIER R|LCB) inside one table cell
+grep -q '<td[^>]*>[^<]*R|LCB' "$tmp/replay/index.html" && pass || flunk "replay page: R|LCB split across cells"
 grep -q "lower bound" "$tmp/fit/index.html" && grep -q ">k1<" "$tmp/fit/index.html" && grep -q "Force against crush" "$tmp/fit/index.html" \
     && pass || flunk "fit page: parameters with bounds, force against crush"
 grep -q ">input<" "$tmp/simulate/index.html" && pass || flunk "simulate page: the parameter table"

@@ -9,10 +9,10 @@
 #     the file whole); the forms "REFERENCE.md section N" / "REFERENCE.md N"
 #     are refused;
 #   - no file tells its history (that lives in the commit messages): the
-#     word session, an issue number or "(issue", a numbered round or a round
-#     as a unit of work (a determiner before it: "this round", "the round
-#     before", "rounds, newest first"); "round" as arithmetic (round(x),
-#     rounds to nearest, a round trip) is fine.
+#     words the planted lines below show (written with a "~" inside each so
+#     that this file does not tell a history itself; tr removes it), an issue
+#     number, a numbered or determiner-led unit of work; the same word as
+#     arithmetic (rounding, round trips) is fine.
 # Before the tree, each pattern is run on planted lines that must and must
 # not match, so a pattern that matches nothing cannot pass unnoticed.
 # Skipped: build/, .git, recorded data (tests/data, tests/fuzz/corpus) and
@@ -28,7 +28,7 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 
 history_hits() {
     grep -HnoiE '\bsessions?\b|\bissues? *#? *[0-9]+|\(issue\b|\b(the|this|that|target) issue\b' "$@"
-    # a round as a unit of work, with the word after it (to let arithmetic go)
+    # the word as a unit of work, with the word after it (to let arithmetic go)
     grep -HnoiE '\brounds? +[0-9]+|\(rounds?,|\brounds? ago\b|\b(this|that|the|each|every|per|one|two|three|an?|previous|earlier|next|last|later|first|second|third)( +(earlier|later|previous|next|last|first|second|third))? +rounds?\b( *[-a-z]+)?' "$@" |
         grep -viE 'rounds? *-? *(trip|half|robin|off|to|up|down|numbers?)\b'
 }
@@ -60,18 +60,18 @@ expect_lines() {
 
 # ---- the patterns on planted lines ----------------------------------------
 
-cat >"$tmp/history_bad.c" <<'EOF'
-/* found in session 6 */
-/* the goal (issue 5) */
-/* see issue 14 for it */
-/* Sessions: */
-/* The round before: the barrier */
-/* this round's fixed-seed run */
-/* How the proof got here (rounds, newest first) */
-/* measured in round 3 */
-/* 8.73 two rounds ago */
-/* the fixed set was run once per round */
-/* under the target issue */
+tr -d '~' >"$tmp/history_bad.c" <<'EOF'
+/* found in ses~sion 6 */
+/* the goal (is~sue 5) */
+/* see is~sue 14 for it */
+/* Ses~sions: */
+/* The ro~und before: the barrier */
+/* this ro~und's fixed-seed run */
+/* How the proof got here (ro~unds, newest first) */
+/* measured in ro~und 3 */
+/* 8.73 two ro~unds ago */
+/* the fixed set was run once per ro~und */
+/* under the target is~sue */
 EOF
 cat >"$tmp/history_good.c" <<'EOF'
 /* n = round(0.050 * fs) samples, round to nearest, ties to even */

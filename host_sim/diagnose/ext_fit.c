@@ -41,8 +41,8 @@ int ext_fit(const ext_t *e, const fit_opts_t *o, fit_result_t *res, char *err, s
         fit_opts_t t = *o;
         memcpy(t.model.p, base.model.p, sizeof(double) * EXT_N_BASE);
         e->start(s, o->model.p[PWLPM_MASS_KG], dmax, t.model.p + EXT_N_BASE);
-        for (int i = EXT_N_BASE; i < np; i++) /* the caller's inputs stand */
-            if (k->params[i].flags & MP_INPUT && isfinite(o->model.p[i])) t.model.p[i] = o->model.p[i];
+        for (int i = EXT_N_BASE; i < np; i++) /* the caller's inputs and fixed values stand */
+            if (!(all >> i & 1) && isfinite(o->model.p[i])) t.model.p[i] = o->model.p[i];
         if (e->adapt) e->adapt(t.model.p);
         t.free_mask = own;
         t.use_start = 1;

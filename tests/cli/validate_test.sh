@@ -13,6 +13,7 @@
 #    barrier test it keeps moving (outside the world, no effect named);
 #    with its set-up (--test vehicle --other-mass) the base is the
 #    effective-mass model and fits it to its noise;
+#  - --set holds an extension's parameter fixed through the staged fit;
 #  - refusals: nothing on stdout, the exit status.
 . tests/cli_lib.sh
 CS=${CS:-build/crashsim}
@@ -45,6 +46,12 @@ for k in sg_m sg_p sg_c correlation; do
 done
 jget "$d/f.json" 'd["metrics_engine"]["rmse_accel_g"] > 0' | grep -q True && pass || flunk "the engine channel's fit is reported"
 jget "$d/f.json" 'd["outside"] is None' | grep -q True && pass || flunk "10146 is inside the models' world"
+
+# --set fixes an extension's own parameter through every stage of the fit
+# (the starts used to overwrite it): the model's values are the given ones
+$CS fit --model front_load_path $EV5 --channel 93 --set front_gap_m=0.3 --set block_k=2e6 --json >"$d/s.json" 2>"$d/s.err" \
+    && jget "$d/s.json" 'd["params"]["front_gap_m"] == 0.3 and d["params"]["block_k"] == 2e6' | grep -q True \
+    && pass || flunk "--set front_gap_m=0.3 block_k=2e6: $(cat "$d/s.err") $(jget "$d/s.json" '(d["params"]["front_gap_m"], d["params"]["block_k"])')"
 
 # --- outside the world: built pulses ----------------------------------------
 # pulse FILE PEAK_G DUR_S: a half-sine after 20 ms of rest, 0.2 s in all

@@ -121,8 +121,10 @@ static int start(int i, double mass_kg, double dmax_m, double *ext)
 static void adapt(double *p)
 {
     double s = 1 - p[EXT_N_BASE + SHARE];
-    for (int j = 2; j < 6; j++) p[j] *= s;
-    for (int j = 9; j < 13; j++) p[j] *= s;
+    for (int j = 0; j < 4; j++) {
+        p[PWLPM_K1 + j] *= s;
+        p[PWLPM_C1 + j] *= s;
+    }
 }
 
 /* The engine block bears on the barrier. */

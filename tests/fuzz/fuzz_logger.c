@@ -30,7 +30,22 @@
 #include "host/hal_host.h"
 #include "logger.h"
 
-#define FZ_MAX_SAMPLES 50000   /* 5 s at 10 kHz: several events, and fast runs */
+/* The most samples an input may drive (5 s at 10 kHz: several events);
+ * FZ_MAX_SAMPLES in the environment lowers it, so that a long run reaches
+ * its executions (make fuzz: a million inputs of at most 4096 samples, one
+ * event at 10 kHz or several at 1.8 kHz, then the long inputs). */
+#define FZ_MAX_SAMPLES 50000
+
+static size_t max_samples(void)
+{
+    static size_t m;
+    if (!m) {
+        const char *e = getenv("FZ_MAX_SAMPLES");
+        long v = e ? strtol(e, NULL, 10) : 0;
+        m = v > 0 && v < FZ_MAX_SAMPLES ? (size_t)v : FZ_MAX_SAMPLES;
+    }
+    return m;
+}
 
 static const double rates[8] = {10000, 20000, 1800, 5000, 50000, 1000, 60000, 12345.5};
 static const double v0s[4] = {0, 15.86, 0.5, 120};
@@ -122,7 +137,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     /* decode the runs into a record (and a flag per sample) */
     size_t n = 0;
     for (size_t p = 4; p + rec <= size; p += rec) n += 1 + data[p + 1];
-    if (n == 0 || n > FZ_MAX_SAMPLES) return 0;
+    if (n == 0 || n > max_samples()) return 0;
     record_t r;
     memset(&r, 0, sizeof r);
     uint32_t *flags = malloc(n * sizeof *flags);

@@ -97,7 +97,10 @@ static void print_json(const diag_result_t *r, const cli_val_t *v, const val_fig
         if (!c->valid) { printf(", \"rejected\": "); json_str(c->why_not); }
         printf("}");
     }
-    printf("%s],\n  \"params\": ", r->n_cand ? "\n  " : "");
+    printf("%s],\n  \"finding_window\": ", r->n_cand ? "\n  " : "");
+    if (r->has_win) printf("{\"t_start_s\": %.5f, \"t_end_s\": %.5f}", r->win_t0_s, r->win_t1_s);
+    else printf("null");
+    printf(",\n  \"params\": ");
     json_params(r->best >= 0 ? &r->cand[r->best] : NULL);
     printf(",\n  \"noise\": {\"sigma_g\": ");
     json_num(r->sigma_g);
@@ -148,6 +151,9 @@ static void print_text(const diag_result_t *r)
         printf("sensor mount: a - c a'' with c = %.3g s^2 (a unit mount at %.0f Hz)\n", c, 1 / (2 * M_PI * sqrt(c)));
     if (r->occ_load_kg > 0)
         printf("occupant: %s (%.1f kg on the body)\n", DIAG_LOAD_NOTE, r->occ_load_kg);
+    if (r->has_win)
+        printf("the finding's improvement: %.0f%% of it at %.1f-%.1f ms\n", 100 * DIAG_WIN_SHARE, 1e3 * r->win_t0_s,
+               1e3 * r->win_t1_s);
     for (int i = 0; i < r->n_win; i++)
         printf("mismatch %.1f-%.1f ms  %-22s %s\n", 1e3 * r->win[i].t_start_s, 1e3 * r->win[i].t_end_s,
                diag_phase_name(r->win[i].phase), diag_quantity_name(r->win[i].quantity));

@@ -404,6 +404,8 @@ int diagnose(const diag_pulse_t *p, diag_result_t *r)
         double drop = r->rms_low_g * r->rms_low_g - low_aug * low_aug;
         r->excess_explained = excess > 0 ? fmax(0, fmin(1, drop / excess)) : 1;
         r->complete = c->rmse_g <= DIAG_NOISE_FACTOR * r->sigma_g && low_aug <= r->low_factor * nl;
+        /* where the improvement is concentrated, below the structural ringing */
+        r->has_win = diag_gain_window(ra, ra2, n, p->dt_s, w_ring, DIAG_WIN_SHARE, &r->win_t0_s, &r->win_t1_s) == 0;
     } else {
         r->augmented = r->base;
         diag_simulate(&r->augmented, p, &r->sim_aug);

@@ -71,6 +71,7 @@
                                     sitting on its bound */
 #define DIAG_MIN_IN_REGION 0.25  /* sensor_offset: least share of the SSR drop after separation */
 #define DIAG_MAX_WIN 16
+#define DIAG_WIN_SHARE 0.5       /* the finding's window holds this share of its improvement */
 #define DIAG_MAX_CAND 12
 #define DIAG_MAX_EXT_P 4
 
@@ -160,6 +161,15 @@ int diag_phase_at(double t, double t_mc, double t_sep);
 int diag_windows(const double *ra, const double *rv, const double *rx, size_t n, double dt_s,
                  double sigma_g, double t_mc, double t_sep, const double scale[3],
                  diag_window_t *w, int max);
+
+/* The window where a model's improvement over another is concentrated:
+ * with rb and ra the two residuals (before and after) smoothed over w
+ * samples (the band below the structural ringing), the improvement at each
+ * sample is max(rb^2 - ra^2, 0), and the window the shortest run holding
+ * `share` of its sum. Times in [t0, t1] (s, sample i at i dt_s). 0, or -1
+ * when nothing improves. */
+int diag_gain_window(const double *rb, const double *ra, size_t n, double dt_s, size_t w, double share,
+                     double *t0, double *t1);
 
 /* ---- the pulse and model fitting (diagnose_fit.c) ----------------------- */
 
@@ -315,6 +325,8 @@ typedef struct {
     int misfit;                        /* rms_low_g > low_factor * noise_low_g */
     double excess_explained;           /* share of the excess over noise */
     double rebound_before_kmh, rebound_after_kmh;
+    int has_win;                       /* the finding's window: where its improvement is concentrated */
+    double win_t0_s, win_t1_s;         /* (the shortest run holding DIAG_WIN_SHARE of it, diag_gain_window) */
     double t_mc, t_sep;
     diag_sim_t sim_base, sim_aug;      /* kept for the report */
     struct diag_occ *occ;              /* restraint_slack hook: two-channel fits, NULL without --occupant */

@@ -43,6 +43,38 @@ static int phase_of(double a, double b, double t_mc, double t_sep)
     return best;
 }
 
+int diag_gain_window(const double *rb, const double *ra, size_t n, double dt_s, size_t w, double share,
+                     double *t0, double *t1)
+{
+    double *g = malloc(2 * n * sizeof *g), total = 0;
+    if (!g || n == 0) { free(g); return -1; }
+    double *s = g + n;
+    diag_smooth(rb, n, w, g);
+    diag_smooth(ra, n, w, s);
+    for (size_t i = 0; i < n; i++) {
+        g[i] = fmax(g[i] * g[i] - s[i] * s[i], 0); /* the improvement at sample i */
+        total += g[i];
+    }
+    if (!(total > 0)) { free(g); return -1; }
+    /* the shortest run of samples holding `share` of it (two pointers; of
+     * equal runs the one holding most) */
+    size_t a = 0, best_a = 0, best_b = n - 1;
+    double in = 0, need = share * total, best_in = -1;
+    for (size_t b = 0; b < n; b++) {
+        in += g[b];
+        while (a < b && in - g[a] >= need) in -= g[a++];
+        if (in >= need && (b - a < best_b - best_a || (b - a == best_b - best_a && in > best_in))) {
+            best_a = a;
+            best_b = b;
+            best_in = in;
+        }
+    }
+    *t0 = (double)best_a * dt_s;
+    *t1 = (double)best_b * dt_s;
+    free(g);
+    return 0;
+}
+
 int diag_windows(const double *ra, const double *rv, const double *rx, size_t n, double dt_s,
                  double sigma_g, double t_mc, double t_sep, const double scale[3],
                  diag_window_t *w, int max)

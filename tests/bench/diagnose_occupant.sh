@@ -1,11 +1,11 @@
 #!/bin/sh
 # diagnose_occupant.sh - crashsim diagnose with an occupant channel (the
 # whole catalogue plus restraint_slack's two-channel fits) on synthetic
-# occupant case 64 (10 kHz) trimmed to 0.15 s after impact, against the same
+# occupant case 32 (moderate slack, 10 kHz) trimmed to 0.15 s after impact, against the same
 # record without --occupant; prints the CPU seconds of each (goal: under 10 s).
 set -e
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-build/crashsynth 64 "$tmp/full.csv" >/dev/null
+build/crashsynth 32 "$tmp/full.csv" >/dev/null
 awk -F, 'NR == 1 || $1 <= 0.15' "$tmp/full.csv" > "$tmp/c.csv"
 awk -F, 'NR == 1 || $1 <= 0.15' "$tmp/full.csv.occ.csv" > "$tmp/o.csv"
 val() { grep "^$1 = " "$tmp/full.csv.truth" | cut -d' ' -f3; }

@@ -15,53 +15,53 @@ run() { # case [options]: write it, diagnose both channels into $tmp/jN
         --occupant "$tmp/c$c.csv.occ.csv" --occupant-kg "$(val occupant_kg "$t")" --json "$@" >"$tmp/j$c" 2>"$tmp/e$c"
 }
 
-# case 66: a 1.7 cm slack (15% of the occupant pulse peak) is found, slack_m
-# within 10% and the belt frequency within 10% of the truth, the occupant
-# channel's RMSE falls
-run 66 --out "$tmp/out" && pass || flunk "diagnose case 66: $(cat "$tmp/e66")"
-grep -q '"finding": "restraint_slack"' "$tmp/j66" && pass || flunk "case 66: $(grep '"finding"' "$tmp/j66")"
-got=$(sed -n 's/.*"params": {"slack_m": \([0-9.e-]*\).*/\1/p' "$tmp/j66" | tail -1)
-awk -v g="$got" -v w="$(val slack_m "$tmp/c66.csv.truth")" 'BEGIN { exit !(g != "" && (g - w) / w < 0.1 && (w - g) / w < 0.1) }' \
-    && pass || flunk "case 66: slack_m $got, truth $(val slack_m "$tmp/c66.csv.truth")"
-got=$(sed -n 's/.*"restraint_frequency_hz": \([0-9.e-]*\).*/\1/p' "$tmp/j66" | tail -1)
-awk -v g="$got" -v w="$(val restraint_frequency_hz "$tmp/c66.csv.truth")" 'BEGIN { exit !(g != "" && (g - w) / w < 0.1 && (w - g) / w < 0.1) }' \
-    && pass || flunk "case 66: restraint_frequency_hz $got, truth $(val restraint_frequency_hz "$tmp/c66.csv.truth")"
-b=$(sed -n 's/.*"fit_occupant": {"rmse_before_g": \([0-9.e-]*\), "rmse_after_g": \([0-9.e-]*\).*/\1 \2/p' "$tmp/j66")
-echo "$b" | awk '{ exit !(NF == 2 && $2 < 0.5 * $1) }' && pass || flunk "case 66: occupant rmse before/after $b"
+# case 33, the occupant block's clear slack (4.9 mm, 15% of the occupant
+# pulse's peak): found, slack_m within 10% and the belt frequency within 10%
+# of the truth, the occupant channel's RMSE at least halved
+run 33 --out "$tmp/out" && pass || flunk "diagnose case 33: $(cat "$tmp/e33")"
+grep -q '"finding": "restraint_slack"' "$tmp/j33" && pass || flunk "case 33: $(grep '"finding"' "$tmp/j33")"
+got=$(sed -n 's/.*"params": {"slack_m": \([0-9.e-]*\).*/\1/p' "$tmp/j33" | tail -1)
+awk -v g="$got" -v w="$(val slack_m "$tmp/c33.csv.truth")" 'BEGIN { exit !(g != "" && (g - w) / w < 0.1 && (w - g) / w < 0.1) }' \
+    && pass || flunk "case 33: slack_m $got, truth $(val slack_m "$tmp/c33.csv.truth")"
+got=$(sed -n 's/.*"restraint_frequency_hz": \([0-9.e-]*\).*/\1/p' "$tmp/j33" | tail -1)
+awk -v g="$got" -v w="$(val restraint_frequency_hz "$tmp/c33.csv.truth")" 'BEGIN { exit !(g != "" && (g - w) / w < 0.1 && (w - g) / w < 0.1) }' \
+    && pass || flunk "case 33: restraint_frequency_hz $got, truth $(val restraint_frequency_hz "$tmp/c33.csv.truth")"
+b=$(sed -n 's/.*"fit_occupant": {"rmse_before_g": \([0-9.e-]*\), "rmse_after_g": \([0-9.e-]*\).*/\1 \2/p' "$tmp/j33")
+echo "$b" | awk '{ exit !(NF == 2 && $2 < 0.5 * $1) }' && pass || flunk "case 33: occupant rmse before/after $b"
 # the augmented model file is a restraint_slack model that simulate runs, occupant included
 grep -q '^model = restraint_slack' "$tmp/out/augmented.model" && pass || flunk "augmented.model kind"
 $bin simulate "$tmp/out/augmented.model" >"$tmp/sim" 2>&1 && grep -q occupant "$tmp/sim" && pass || flunk "simulate augmented.model: $(cat "$tmp/sim")"
 
-# control 68: an occupant on a belt without slack gives no restraint_slack finding
-run 68 && pass || flunk "diagnose case 68: $(cat "$tmp/e68")"
-grep -q '"finding": "restraint_slack"' "$tmp/j68" && flunk "control 68: restraint_slack found" || pass
-grep -q '"occupant_channel": true' "$tmp/j68" && pass || flunk "control 68: occupant channel not used"
+# occupant control 34: an occupant on a belt without slack gives no restraint_slack finding
+run 34 && pass || flunk "diagnose case 34: $(cat "$tmp/e34")"
+grep -q '"finding": "restraint_slack"' "$tmp/j34" && flunk "control 34: restraint_slack found" || pass
+grep -q '"occupant_channel": true' "$tmp/j34" && pass || flunk "control 34: occupant channel not used"
 
-# control 69 (62 kg on a 1611 kg car, in contact through the whole record):
-# the belt pulls the body forward by 0.15-0.77 g, which a crush law cannot
-# hold; before the vehicle models carried the occupant's measured load it
-# was taken for a zero shift (+0.07 g, delta BIC -6.1). The truth has none
-run 69 --out "$tmp/o69" --report "$tmp/r69" && pass || flunk "diagnose case 69: $(cat "$tmp/e69")"
-grep -q '"finding": "none"' "$tmp/j69" && pass || flunk "control 69: $(grep '"finding"' "$tmp/j69")"
-got=$(sed -n 's/.*"vehicle_models_carry_load_kg": \([0-9.e-]*\).*/\1/p' "$tmp/j69")
-awk -v g="$got" -v w="$(val occupant_kg "$tmp/c69.csv.truth")" 'BEGIN { exit !(g != "" && g - w < 1e-3 && w - g < 1e-3) }' \
-    && pass || flunk "control 69: the load carried is $got kg, the occupant $(val occupant_kg "$tmp/c69.csv.truth") kg"
+# occupant control 35 (99 kg on a 2001 kg car, no slack): the belt's pull
+# on the body is a load no crush law holds, and before the vehicle models
+# carried the occupant's measured load it was taken for a zero shift. The
+# truth has none
+run 35 --out "$tmp/o35" --report "$tmp/r35" && pass || flunk "diagnose case 35: $(cat "$tmp/e35")"
+grep -q '"finding": "none"' "$tmp/j35" && pass || flunk "control 35: $(grep '"finding"' "$tmp/j35")"
+got=$(sed -n 's/.*"vehicle_models_carry_load_kg": \([0-9.e-]*\).*/\1/p' "$tmp/j35")
+awk -v g="$got" -v w="$(val occupant_kg "$tmp/c35.csv.truth")" 'BEGIN { exit !(g != "" && g - w < 1e-3 && w - g < 1e-3) }' \
+    && pass || flunk "control 35: the load carried is $got kg, the occupant $(val occupant_kg "$tmp/c35.csv.truth") kg"
 # the outputs say so: both model files (which cannot hold the load) and the report
-for f in o69/base.model o69/augmented.model r69/index.html; do
-    grep -q "measured belt load" "$tmp/$f" && pass || flunk "control 69: $f does not name the occupant's load"
+for f in o35/base.model o35/augmented.model r35/index.html; do
+    grep -q "measured belt load" "$tmp/$f" && pass || flunk "control 35: $f does not name the occupant's load"
 done
 
 # without --occupant the extension is not offered
-m=$(val mass_kg "$tmp/c66.csv.truth"); v=$(val v0_kmh "$tmp/c66.csv.truth")
-$bin diagnose "$tmp/c66.csv" --mass "$m" --v0 "$v" --json >"$tmp/jn" 2>/dev/null
+m=$(val mass_kg "$tmp/c33.csv.truth"); v=$(val v0_kmh "$tmp/c33.csv.truth")
+$bin diagnose "$tmp/c33.csv" --mass "$m" --v0 "$v" --json >"$tmp/jn" 2>/dev/null
 grep -q '"occupant_channel": false' "$tmp/jn" && pass || flunk "no occupant: occupant_channel not false"
 grep -q 'restraint_slack' "$tmp/jn" && flunk "no occupant: restraint_slack offered" || pass
 
 # bad occupant input: the file named on stderr, nothing on stdout, exit 1
-out=$($bin diagnose "$tmp/c66.csv" --mass "$m" --v0 "$v" --occupant "$tmp/none.csv" 2>"$tmp/err"); rc=$?
+out=$($bin diagnose "$tmp/c33.csv" --mass "$m" --v0 "$v" --occupant "$tmp/none.csv" 2>"$tmp/err"); rc=$?
 [ $rc -eq 1 ] && [ -z "$out" ] && grep -q "none.csv" "$tmp/err" && pass || flunk "missing occupant file: rc $rc"
-awk -F, 'NR == 1 || NR % 2 == 0' "$tmp/c66.csv.occ.csv" >"$tmp/half.csv"   # half the rate
-out=$($bin diagnose "$tmp/c66.csv" --mass "$m" --v0 "$v" --occupant "$tmp/half.csv" 2>"$tmp/err"); rc=$?
+awk -F, 'NR == 1 || NR % 2 == 0' "$tmp/c33.csv.occ.csv" >"$tmp/half.csv"   # half the rate
+out=$($bin diagnose "$tmp/c33.csv" --mass "$m" --v0 "$v" --occupant "$tmp/half.csv" 2>"$tmp/err"); rc=$?
 [ $rc -eq 1 ] && [ -z "$out" ] && grep -q "same rate" "$tmp/err" && pass || flunk "occupant at another rate: rc $rc $(cat "$tmp/err")"
-expect_status 2 $bin diagnose "$tmp/c66.csv" --occupant "$tmp/c66.csv.occ.csv" --occupant-kg -5
+expect_status 2 $bin diagnose "$tmp/c33.csv" --occupant "$tmp/c33.csv.occ.csv" --occupant-kg -5
 done_checks diagnose_occupant_test

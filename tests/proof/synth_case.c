@@ -1,20 +1,23 @@
-/* synth_case.c - the proof set: cases drawn from fixed seeds, effect strength
- * set by bisection to a target share of the pulse peak, logger noise, files.
+/* synth_case.c - the proof's sets: cases drawn from seeds per
+ * configuration (synth.h), effect strength set by bisection to a target
+ * share of the pulse peak, logger noise, files.
  *
- * Set: 14 controls, then 8 cases per effect. Per effect the strength targets
- * are two "edge" (1-4% of the peak), three "moderate" (4-10%) and three
- * "clear" (10-19%) cases; braking friction is set by mu (0.15-0.9). The
- * compartment link's frequency is set by the strength (25-150 Hz: below the
- * structural ringing band, see the redraw in syn_case_make_seeded); the
- * front structure is 20-40% of the mass. The strength is
+ * A set: N_CONTROL controls, then PER_EFFECT cases per vehicle-channel
+ * effect with the strength targets edge (1-4% of the peak), moderate,
+ * moderate (4-10%) and clear (10-19%); braking friction is set by mu
+ * (0.15-0.9). The compartment link's frequency is set by the strength
+ * (25-150 Hz: below the structural ringing band, see the redraw in
+ * syn_case_make); the front structure is 20-40% of the mass. The strength is
  * max|a_effect - a_base| / max|a_base| with both pulses smoothed to the
  * CFC 60 bandwidth (4.4 ms moving average): an unfiltered measure would
  * count the first-millisecond transients no filtered trace shows. The tier
  * is named from the strength reached (edge < 4% <= moderate < 10%): where
  * the weakest magnitude already exceeds the target (an engine's mounts act
- * even when it never strikes), the strength reached is above it.
- * Then the occupant cases (synth.h): N_SLACK restraint_slack cases (two
- * edge, two moderate, two clear targets; slack by bisection over 0-0.15 m,
+ * even when it never strikes), the strength reached is above it. The
+ * effect's active region is where that smoothed difference exceeds 10% of
+ * its own peak (first to last such sample).
+ * Then the occupant block (synth.h): N_SLACK restraint_slack cases (edge,
+ * moderate, moderate, clear targets; slack by bisection over 0-0.15 m,
  * strength on the occupant channel) and N_OCC_CONTROL occupant controls
  * (slack 0); occupant 60-100 kg on a 6-14 Hz belt, damping ratio 0.1-0.4.
  */
@@ -25,11 +28,12 @@
 #include "synth.h"
 
 #define G0 9.80665
-#define N_CONTROL 14
-#define PER_EFFECT 8
+#define N_CONTROL 6
+#define PER_EFFECT 4
 #define N_STD (N_CONTROL + PER_EFFECT * (SYN_SLACK - 1))  /* cases without an occupant */
-#define N_SLACK 6
-#define N_OCC_CONTROL 3
+#define N_SLACK 4
+#define N_OCC_CONTROL 2
+#define ACTIVE_SHARE 0.10      /* the active region: the contribution above this share of its peak */
 #define DUR_S 0.16             /* s of record after impact */
 #define FS_HI 20000.0          /* Hz; the cases alternate 20 and 10 kHz */
 #define COMPARTMENT_MAX_HZ 150.0 /* the ringing band's lower edge */
@@ -51,6 +55,16 @@ const char *syn_effect_id(int e) { return effect_ids[e]; }
 int syn_n_params(int e) { return n_params[e]; }
 const char *syn_param_name(int e, int i) { return param_names[e][i]; }
 int syn_case_count(void) { return N_STD + N_SLACK + N_OCC_CONTROL; }
+int syn_occupant_first(void) { return N_STD; }
+
+static const char *const config_names[SYN_CONFIGS] = {"pwlpm", "rebound", "measured"};
+const char *syn_config_name(int i) { return i >= 0 && i < SYN_CONFIGS ? config_names[i] : NULL; }
+int syn_config_index(const char *name)
+{
+    for (int i = 0; i < SYN_CONFIGS; i++)
+        if (!strcmp(name, config_names[i])) return i;
+    return -1;
+}
 
 /* splitmix64: a tiny, seedable, portable generator (same numbers everywhere). */
 typedef struct { unsigned long long s; } rng_t;
@@ -81,7 +95,10 @@ static int by_magnitude(int effect)
 static void set_magnitude(syn_truth_t *t, double u)
 {
     switch (t->effect) {
-    case SYN_HYSTERESIS: t->p[0] = 1 + 0.01 * exp(u * log(2000.0)); break;
+    case SYN_HYSTERESIS:
+        if (t->law == SYN_LAW_MEASURED) t->hyst_w = u; /* the line's ratio drawn (draw_effect) */
+        else t->p[0] = 1 + 0.01 * exp(u * log(2000.0));
+        break;
     case SYN_SECONDARY: t->p[0] = t->aux_gap_hi * (1 - 0.75 * u); break;
     case SYN_BARRIER: t->p[1] = 300 * exp(-u * log(300 / 12.0)); break;
     case SYN_COMPARTMENT: t->p[1] = COMPARTMENT_MAX_HZ * exp(-u * log(COMPARTMENT_MAX_HZ / 25.0)); break;
@@ -127,44 +144,99 @@ static double strength_of(const syn_case_t *c, const double *base_s, double *acc
     return m / peak_s;
 }
 
-static void draw_base(syn_case_t *c, rng_t *r)
+/* The crush law of the case's configuration (synth.h). tm: time to the
+ * nominal maximum crush cm of an equivalent linear spring keq. */
+static void draw_law(syn_case_t *c, rng_t *r)
 {
     syn_truth_t *t = &c->truth;
-    t->mass_kg = range(r, 800, 2200);
-    t->v0_ms = range(r, 30, 64) / 3.6;
     double tm = range(r, 0.055, 0.085), w = M_PI / (2 * tm);
     double keq = t->mass_kg * w * w, cm = t->v0_ms / w;
+    double cx[4] = {0, 0.3 * t->v0_ms, 0.65 * t->v0_ms, t->v0_ms};
+    for (int i = 0; i < 4; i++) t->cx[i] = cx[i];
+    if (c->config == SYN_CONFIG_MEASURED) {
+        t->law = SYN_LAW_MEASURED;
+        /* the spring alone would stop the car at 92% of shape_d, 85-100% of cm */
+        t->shape_d = range(r, 0.85, 1.0) * cm / 0.92;
+        t->shape_f = 0.5 * t->mass_kg * t->v0_ms * t->v0_ms / (t->shape_d * syn_shape_integral(0.92));
+        t->wig_amp = range(r, 0, 0.05);
+        t->wig_cycles = range(r, 0.5, 1.5);
+        t->wig_phase = range(r, 0, 2 * M_PI);
+        double c0 = 2 * range(r, 0.05, 0.2) * sqrt(keq * t->mass_kg), slope = range(r, -0.5, 0.5);
+        for (int i = 0; i < 4; i++) t->cval[i] = c0 * (1 + slope * t->cx[i] / t->v0_ms);
+        t->rebound = uni(r) < 0.5 ? SYN_REB_HOLD : SYN_REB_SPEED;
+        t->extrapolate = uni(r) < 0.5;
+        t->sticky = uni(r) < 0.5;
+        return;
+    }
+    t->law = SYN_LAW_PWL;
     double zeta = range(r, 0.08, 0.3), ceq = 2 * zeta * sqrt(keq * t->mass_kg);
     double kx[4] = {0, range(r, 0.2, 0.35) * cm, range(r, 0.5, 0.7) * cm, 1.1 * cm};
+    if (c->config == SYN_CONFIG_REBOUND) { /* the calibrated range ends before the deepest crush */
+        kx[1] = range(r, 0.2, 0.3) * cm;
+        kx[2] = range(r, 0.45, 0.6) * cm;
+        kx[3] = (t->knot_share = range(r, 0.75, 0.9)) * cm;
+        t->rebound = SYN_REB_SPEED;
+        t->extrapolate = 1;
+        t->sticky = 1;
+    }
     double kv[4] = {range(r, 0.4, 1.2), range(r, 0.8, 1.4), range(r, 0.7, 1.3), range(r, 0.7, 1.5)};
-    double cx[4] = {0, 0.3 * t->v0_ms, 0.65 * t->v0_ms, t->v0_ms};
     for (int i = 0; i < 4; i++) {
         t->kx[i] = kx[i];
         t->kval[i] = keq * kv[i];
-        t->cx[i] = cx[i];
         t->cval[i] = ceq * range(r, 0.5, 1.5);
     }
+}
+
+/* The logger's noise of the case's configuration (synth.h). */
+static void draw_noise(syn_case_t *c, rng_t *r)
+{
     syn_noise_t *z = &c->noise;
     z->fs_hz = (c->index % 2) ? FS_HI : FS_HI / 2;
     z->pre_s = range(r, 0.010, 0.020);
     z->dur_s = DUR_S;
     z->bias_g = range(r, -0.3, 0.3);
     z->white_g = range(r, 0.05, 0.4);
-    z->ring_share = range(r, 0.03, 0.10);
-    z->ring_hz[0] = range(r, 150, 400);
-    z->ring_hz[1] = range(r, 400, 900);
-    z->ring_zeta[0] = range(r, 0.02, 0.08);
-    z->ring_zeta[1] = range(r, 0.02, 0.08);
+    z->model = c->config == SYN_CONFIG_PWLPM ? SYN_NOISE_WHITE
+             : c->config == SYN_CONFIG_REBOUND ? SYN_NOISE_COLOURED
+             : (c->index / 2) % 2 ? SYN_NOISE_COLOURED : SYN_NOISE_WHITE;
+    if (z->model == SYN_NOISE_WHITE) {
+        z->ring_share = range(r, 0.03, 0.10);
+        z->ring_hz[0] = range(r, 150, 400);
+        z->ring_hz[1] = range(r, 400, 900);
+        z->ring_zeta[0] = range(r, 0.02, 0.08);
+        z->ring_zeta[1] = range(r, 0.02, 0.08);
+        return;
+    }
+    z->lp_hz = range(r, 300, 1500);
+    z->mount_hz = range(r, 40, 120);
+    z->mount_zeta = range(r, 0.05, 0.2);
+    z->mount_g = range(r, 0.01, 0.08);
+    z->n_burst = 2 + (int)(3 * uni(r));
+    if (z->n_burst > SYN_MAX_BURST) z->n_burst = SYN_MAX_BURST;
+    for (int k = 0; k < z->n_burst; k++) {
+        z->burst_t[k] = range(r, 0.002, 0.10);
+        z->burst_hz[k] = range(r, 150, 900);
+        z->burst_zeta[k] = range(r, 0.02, 0.08);
+        z->burst_share[k] = range(r, 0.02, 0.08);
+    }
+}
+
+static void draw_base(syn_case_t *c, rng_t *r)
+{
+    syn_truth_t *t = &c->truth;
+    t->mass_kg = range(r, 800, 2200);
+    t->v0_ms = range(r, 30, 64) / 3.6;
+    draw_law(c, r);
+    draw_noise(c, r);
 }
 
 static void draw_effect(syn_case_t *c, rng_t *r, int slot)
 {
     syn_truth_t *t = &c->truth;
-    static const char *const tiers[PER_EFFECT] = {"edge", "edge", "moderate", "moderate",
-                                                  "moderate", "clear", "clear", "clear"};
+    static const char *const tiers[3] = {"edge", "moderate", "clear"};
     static const double lo[3] = {0.01, 0.04, 0.10}, hi[3] = {0.04, 0.10, 0.19};
-    int tier = slot < 2 ? 0 : slot < 5 ? 1 : 2;
-    c->tier = tiers[slot];
+    int tier = slot == 0 ? 0 : slot < 3 ? 1 : 2;
+    c->tier = tiers[tier];
     c->target_share = range(r, lo[tier], hi[tier]);
     switch (t->effect) {
     case SYN_SECONDARY:
@@ -173,6 +245,7 @@ static void draw_effect(syn_case_t *c, rng_t *r, int slot)
         t->aux = 1.5e6 * range(r, 0.7, 1.4);
         break;
     case SYN_OFFSET: break; /* set from the peak below */
+    case SYN_HYSTERESIS: if (t->law == SYN_LAW_MEASURED) t->p[0] = range(r, 1.05, 1.6); break;
     case SYN_BARRIER: t->p[0] = range(r, 300, 1500); break;
     case SYN_COMPARTMENT: t->p[0] = t->mass_kg * range(r, 0.6, 0.8); break;
     case SYN_FRICTION: t->p[0] = range(r, 0.15, 0.9); c->target_share = 0; break;
@@ -189,8 +262,7 @@ static void draw_case(syn_case_t *c, rng_t *r, int eff, double *base, double *ba
     c->truth.effect = eff;
     c->tier = "control";
     draw_base(c, r);
-    static const int slack_slot[N_SLACK] = {0, 1, 2, 3, 5, 6};
-    if (eff == SYN_SLACK) draw_effect(c, r, slack_slot[index - N_STD]);
+    if (eff == SYN_SLACK) draw_effect(c, r, index - N_STD);
     else if (eff != SYN_NONE) draw_effect(c, r, (index - N_CONTROL) % PER_EFFECT);
     if (index >= N_STD) {
         c->truth.occupant = 1;
@@ -198,12 +270,19 @@ static void draw_case(syn_case_t *c, rng_t *r, int eff, double *base, double *ba
         c->truth.occ_hz = range(r, 6, 14);
         c->truth.occ_zeta = range(r, 0.1, 0.4);
     }
-    if (eff == SYN_HYSTERESIS) /* flatten k near max crush: ratio 1 then nears elastic unloading */
+    if (eff == SYN_HYSTERESIS && c->truth.law == SYN_LAW_PWL) /* flatten k near max crush: ratio 1 then nears elastic unloading */
         c->truth.kval[3] = c->truth.kval[2] = 0.5 * (c->truth.kval[2] + c->truth.kval[3]);
 
     size_t n = n_after(c);
     double dmax, peak = 0, opeak = 0;
     syn_truth_run2(&c->truth, 1, c->noise.fs_hz, n, base, tmp, &dmax);
+    /* rebound: the knots' calibrated range ends at 75-90% of the deepest
+     * crush the base pulse reaches (the knots scaled until it does) */
+    for (int k = 0; c->config == SYN_CONFIG_REBOUND && k < 6 && !(c->truth.kx[3] < 0.92 * dmax); k++) {
+        double s = c->truth.knot_share * dmax / c->truth.kx[3];
+        for (int i = 1; i < 4; i++) c->truth.kx[i] *= s;
+        syn_truth_run2(&c->truth, 1, c->noise.fs_hz, n, base, tmp, &dmax);
+    }
     for (size_t i = 0; i < n; i++) { peak = fmax(peak, fabs(base[i])); opeak = fmax(opeak, fabs(tmp[i])); }
     c->peak_g = peak / G0;
     c->occ_peak_g = c->truth.occupant ? opeak / G0 : 0;
@@ -216,11 +295,12 @@ static void draw_case(syn_case_t *c, rng_t *r, int eff, double *base, double *ba
     c->truth.aux_gap_hi = 1.05 * dmax;
 }
 
-void syn_case_make_seeded(syn_case_t *c, int index, unsigned long seed_base)
+void syn_case_make(syn_case_t *c, int config, int index, unsigned long seed_base)
 {
     memset(c, 0, sizeof *c);
     c->index = index;
-    c->seed = 20261212ul + 7919ul * (unsigned long)index + 104729ul * seed_base;
+    c->config = config;
+    c->seed = 20261212ul + 7919ul * (unsigned long)index + 104729ul * seed_base + 1299709ul * (unsigned long)config;
     rng_t r = {c->seed};
     int eff = index < N_CONTROL ? SYN_NONE : index < N_STD ? 1 + (index - N_CONTROL) / PER_EFFECT
             : index < N_STD + N_SLACK ? SYN_SLACK : SYN_NONE;
@@ -268,12 +348,25 @@ void syn_case_make_seeded(syn_case_t *c, int index, unsigned long seed_base)
         for (size_t i = 0; i < n; i++) m = fmax(m, fabs(tmp[i] - base_s[i]));
         size_t i0 = n, i1 = 0;
         for (size_t i = 0; i < n; i++)
-            if (fabs(tmp[i] - base_s[i]) > 0.05 * m) { if (i0 == n) i0 = i; i1 = i; }
+            if (fabs(tmp[i] - base_s[i]) > ACTIVE_SHARE * m) { if (i0 == n) i0 = i; i1 = i; }
         c->t_active[0] = (double)i0 / c->noise.fs_hz;
         c->t_active[1] = (double)i1 / c->noise.fs_hz;
         if (eff == SYN_HYSTERESIS) c->truth.p[1] = c->dmax_m * (1 - 1 / c->truth.p[0]);
     }
     free(base); free(acc); free(base_s); free(tmp);
+}
+
+void syn_case_vary(syn_case_t *c, int change)
+{
+    syn_noise_t *z = &c->noise;
+    switch (change) {
+    case 0: z->dur_s -= 0.010; break;
+    case 1: z->dur_s += 0.010; break;
+    case 2: z->pre_s = 0.010; break;
+    case 3: z->pre_s = 0.020; break;
+    case 4: z->fs_hz = z->fs_hz == FS_HI ? FS_HI / 2 : FS_HI; break;
+    default: break;
+    }
 }
 
 /* Structural ringing: the sensor sits on a lightly damped local mode
@@ -300,19 +393,10 @@ static void ring_mode(const double *a, size_t n, double fs, double f_hz, double 
     }
 }
 
-/* One channel as a logger records it: the noiseless pulse of the occupant
- * (occ) or the sensor, ringing scaled to that pulse's peak, bias, white
- * noise from the stream `salt`, 16-bit quantisation over the range. */
-static int record_channel(const syn_case_t *c, int occ, unsigned long long salt, double **accel_g, size_t *n_out)
+/* The white model's ringing: two pulse-driven modes, each scaled to a
+ * ring_share of the peak (rms over the pulse), added into ring. */
+static void ring_white(const syn_noise_t *z, const double *a, size_t na, double peak, double *mode, double *ring)
 {
-    const syn_noise_t *z = &c->noise;
-    size_t npre = (size_t)lround(z->pre_s * z->fs_hz), na = n_after(c), n = npre + na;
-    double *a = calloc(na, sizeof *a), *ring = calloc(na, sizeof *ring), *mode = calloc(na, sizeof *mode);
-    double *out = calloc(n, sizeof *out);
-    if (!a || !ring || !mode || !out) { free(a); free(ring); free(mode); free(out); return -1; }
-    if (occ) syn_truth_run2(&c->truth, 0, z->fs_hz, na, mode, a, NULL);
-    else syn_truth_run(&c->truth, 0, z->fs_hz, na, a, NULL);
-    double peak = occ ? c->occ_peak_g : c->peak_g;
     for (int k = 0; k < 2; k++) {
         ring_mode(a, na, z->fs_hz, z->ring_hz[k], z->ring_zeta[k], mode);
         double s2 = 0; size_t cnt = 0;
@@ -321,17 +405,90 @@ static int record_channel(const syn_case_t *c, int occ, unsigned long long salt,
         double scale = cnt && s2 > 0 ? z->ring_share * peak * G0 / sqrt(2 * s2 / (double)cnt) : 0;
         for (size_t i = 0; i < na; i++) ring[i] += scale * mode[i];
     }
+}
+
+/* The coloured model's ringing bursts: decaying modes starting at random
+ * times (their own, not the impact's), added into ring (m/s^2, from impact). */
+static void ring_bursts(const syn_noise_t *z, size_t na, double peak, double *ring)
+{
+    for (int k = 0; k < z->n_burst; k++) {
+        double w = 2 * M_PI * z->burst_hz[k], zw = z->burst_zeta[k] * w;
+        double wd = w * sqrt(1 - z->burst_zeta[k] * z->burst_zeta[k]), amp = z->burst_share[k] * peak * G0;
+        for (size_t i = 0; i < na; i++) {
+            double t = (double)i / z->fs_hz - z->burst_t[k];
+            if (t >= 0) ring[i] += amp * exp(-zw * t) * sin(wd * t);
+        }
+    }
+}
+
+/* The coloured model's noise over the whole record (n samples, g): white
+ * noise through a one-pole low-pass at lp_hz, rescaled to white_g rms, and
+ * the slow mount mode shaken by random vibration (rms mount_g), started
+ * 0.2 s before the record so it is stationary from its first sample. */
+static void noise_coloured(const syn_noise_t *z, rng_t *r, size_t n, double *out)
+{
+    double al = 1 - exp(-2 * M_PI * z->lp_hz / z->fs_hz), y = 0, s2 = 0;
+    size_t warm = (size_t)lround(0.2 * z->fs_hz);
+    double *m = malloc((n + warm) * sizeof *m);
+    for (size_t i = 0; i < n + warm; i++) {
+        y += al * (gauss(r) - y);
+        if (i >= warm) { out[i - warm] = y; s2 += y * y; }
+    }
+    double sc = s2 > 0 ? z->white_g / sqrt(s2 / (double)n) : 0;
+    for (size_t i = 0; i < n; i++) out[i] *= sc;
+    if (!m) return;
+    /* the mount: y'' + 2 zeta w y' + w^2 y = w^2 xi, xi white; 20 sub-steps */
+    double w = 2 * M_PI * z->mount_hz, h = 1.0 / (z->fs_hz * 20), q = 0, qd = 0;
+    s2 = 0;
+    for (size_t i = 0; i < n + warm; i++) {
+        double xi = gauss(r) * sqrt(z->fs_hz);
+        for (int j = 0; j < 20; j++) {
+            qd += h * (w * w * xi - 2 * z->mount_zeta * w * qd - w * w * q);
+            q += h * qd;
+        }
+        m[i] = q;
+        if (i >= warm) s2 += q * q;
+    }
+    sc = s2 > 0 ? z->mount_g / sqrt(s2 / (double)n) : 0;
+    for (size_t i = 0; i < n; i++) out[i] += sc * m[i + warm];
+    free(m);
+}
+
+/* One channel as a logger records it: the noiseless pulse of the occupant
+ * (occ) or the sensor, the noise model's ringing scaled to that pulse's
+ * peak, bias, noise from the stream `salt`, 16-bit quantisation over the
+ * range. */
+static int record_channel(const syn_case_t *c, int occ, unsigned long long salt, double **accel_g, size_t *n_out)
+{
+    const syn_noise_t *z = &c->noise;
+    size_t npre = (size_t)lround(z->pre_s * z->fs_hz), na = n_after(c), n = npre + na;
+    double *a = calloc(na, sizeof *a), *ring = calloc(na, sizeof *ring), *mode = calloc(na, sizeof *mode);
+    double *out = calloc(n, sizeof *out), *noise = calloc(n, sizeof *noise);
+    if (!a || !ring || !mode || !out || !noise) {
+        free(a); free(ring); free(mode); free(out); free(noise);
+        return -1;
+    }
+    if (occ) syn_truth_run2(&c->truth, 0, z->fs_hz, na, mode, a, NULL);
+    else syn_truth_run(&c->truth, 0, z->fs_hz, na, a, NULL);
+    double peak = occ ? c->occ_peak_g : c->peak_g;
     rng_t r = {c->seed ^ salt};
+    if (z->model == SYN_NOISE_WHITE) {
+        ring_white(z, a, na, peak, mode, ring);
+        for (size_t i = 0; i < n; i++) noise[i] = z->white_g * gauss(&r);
+    } else {
+        ring_bursts(z, na, peak, ring);
+        noise_coloured(z, &r, n, noise);
+    }
     double q = 2 * z->range_g / 65536.0;
     for (size_t i = 0; i < n; i++) {
         double g = i < npre ? 0 : (a[i - npre] + ring[i - npre]) / G0;
-        g += z->bias_g + z->white_g * gauss(&r);
+        g += z->bias_g + noise[i];
         double code = floor(g / q + 0.5);
         if (code > 32767) code = 32767;
         if (code < -32768) code = -32768;
         out[i] = code * q;
     }
-    free(a); free(ring); free(mode);
+    free(a); free(ring); free(mode); free(noise);
     *accel_g = out;
     *n_out = n;
     return 0;
@@ -379,8 +536,13 @@ static int write_model(const syn_case_t *c, const char *path)
     for (int i = 0; i < 4; i++) fprintf(f, "k%d = %.17g\n", i + 1, t->kval[i]);
     fprintf(f, "x1_m = %.17g\nx2_m = %.17g\ncm_m = %.17g\n", t->kx[1], t->kx[2], t->kx[3]);
     for (int i = 0; i < 4; i++) fprintf(f, "c%d = %.17g\n", i + 1, t->cval[i]);
-    fprintf(f, "v1_ms = %.17g\nv2_ms = %.17g\nvcal_kmh = %.17g\nextrapolate = 0\n", t->cx[1], t->cx[2],
-            t->cx[3] * 3.6);
+    fprintf(f, "v1_ms = %.17g\nv2_ms = %.17g\nvcal_kmh = %.17g\nextrapolate = %d\n", t->cx[1], t->cx[2],
+            t->cx[3] * 3.6, t->extrapolate);
+    /* the conventions the pwlpm's file format does not yet name (its own:
+     * c held at c1 in rebound, contact resumed) written only where the case
+     * departs from them: such a truth is no start the catalogue can take */
+    if (t->rebound == SYN_REB_SPEED) fprintf(f, "rebound_damping = 1\n");
+    if (t->sticky) fprintf(f, "separation = 1\n");
     /* the hysteresis's permanent crush follows from the ratio in the model */
     int np = t->effect == SYN_HYSTERESIS ? 1 : syn_n_params(t->effect);
     for (int i = 0; i < np; i++) fprintf(f, "%s = %.17g\n", syn_param_name(t->effect, i), t->p[i]);
@@ -398,7 +560,11 @@ int syn_case_write(const syn_case_t *c, const char *path)
     f = fopen(tp, "w");
     if (!f) return -1;
     const syn_truth_t *t = &c->truth;
-    fprintf(f, "# synthetic recording, crashsynth case %d (seed %lu)\n", c->index, c->seed);
+    fprintf(f, "# synthetic recording, crashsynth case %d of configuration %s (seed %lu)\n", c->index,
+            syn_config_name(c->config), c->seed);
+    fprintf(f, "config = %s\nlaw = %s\nrebound_damping = %s\nextrapolate = %d\nseparation = %s\n",
+            syn_config_name(c->config), t->law == SYN_LAW_PWL ? "pwl" : "measured",
+            t->rebound == SYN_REB_SPEED ? "speed" : "hold", t->extrapolate, t->sticky ? "sticky" : "resume");
     fprintf(f, "effect = %s\ntier = %s\nstrength_share = %.5f\n", syn_effect_id(t->effect), c->tier, c->strength);
     fprintf(f, "t_active_start_s = %.5f\nt_active_end_s = %.5f\n", c->t_active[0], c->t_active[1]);
     for (int i = 0; i < syn_n_params(t->effect); i++)
@@ -406,13 +572,22 @@ int syn_case_write(const syn_case_t *c, const char *path)
     if (c->redraws) fprintf(f, "cars_redrawn = %d\n", c->redraws);
     fprintf(f, "mass_kg = %.3f\nv0_kmh = %.4f\nfs_hz = %.0f\npeak_g = %.4f\n", t->mass_kg, t->v0_ms * 3.6,
             c->noise.fs_hz, c->peak_g);
-    fprintf(f, "white_g = %.4f\nring_share = %.4f\nring_hz = %.1f,%.1f\nbias_g = %.4f\nrange_g = %.0f\n",
-            c->noise.white_g, c->noise.ring_share, c->noise.ring_hz[0], c->noise.ring_hz[1], c->noise.bias_g,
-            c->noise.range_g);
+    const syn_noise_t *z = &c->noise;
+    fprintf(f, "noise = %s\nwhite_g = %.4f\nbias_g = %.4f\nrange_g = %.0f\n",
+            z->model == SYN_NOISE_WHITE ? "white" : "coloured", z->white_g, z->bias_g, z->range_g);
+    if (z->model == SYN_NOISE_WHITE)
+        fprintf(f, "ring_share = %.4f\nring_hz = %.1f,%.1f\n", z->ring_share, z->ring_hz[0], z->ring_hz[1]);
+    else {
+        fprintf(f, "lowpass_hz = %.1f\nmount_hz = %.1f\nmount_zeta = %.3f\nmount_g = %.4f\n", z->lp_hz,
+                z->mount_hz, z->mount_zeta, z->mount_g);
+        for (int k = 0; k < z->n_burst; k++)
+            fprintf(f, "burst = %.4f s, %.1f Hz, zeta %.3f, %.3f of the peak\n", z->burst_t[k], z->burst_hz[k],
+                    z->burst_zeta[k], z->burst_share[k]);
+    }
     if (t->occupant)
         fprintf(f, "occupant_kg = %.3f\nrestraint_frequency_hz = %.4f\nrestraint_zeta = %.4f\nslack_m = %.6g\n"
                 "occ_peak_g = %.4f\n", t->occ_kg, t->occ_hz, t->occ_zeta, t->effect == SYN_SLACK ? t->p[0] : 0.0,
                 c->occ_peak_g);
     if (fclose(f)) return -1;
-    return t->effect == SYN_NONE || t->effect == SYN_SLACK ? 0 : write_model(c, path);
+    return t->effect == SYN_NONE || t->effect == SYN_SLACK || t->law != SYN_LAW_PWL ? 0 : write_model(c, path);
 }

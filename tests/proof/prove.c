@@ -1,7 +1,7 @@
 /* prove - the proof of `crashsim diagnose` on concealed synthetic data.
  *
  *   prove [-j N] [--config NAME] [--sets B,B,...] [--only EFFECT|controls]
- *         [--occupant] [--oracle] [--stability N] CRASHSIM WORKDIR [CASE ...]
+ *         [--occupant] [--oracle] [--reuse] [--stability N] CRASHSIM WORKDIR [CASE ...]
  *
  * Default: every generator configuration (synth.h: pwlpm, rebound,
  * measured), each on the fixed set (seed base 0, regression) and the three
@@ -11,7 +11,10 @@
  * set); then the stability sample. Two diagnoses at a time (-j). --sets
  * replaces the seed bases (development sets: any others, e.g. 901-909, never
  * the reported ones); --config one configuration; CASE ... a subset;
- * --stability 0 skips the stability checks.
+ * --stability 0 skips the stability checks. Every diagnosis's JSON is kept
+ * beside its recording (FILE.json, the oracle's FILE.oracle.json); --reuse
+ * reads a kept one instead of running crashsim again, so a proof can be run
+ * in parts (a set, then another, then the stability sample) or re-scored.
  *
  * For each case: write the recording (tests/proof, independent of the code
  * under test), run `CRASHSIM diagnose FILE --mass M --v0 V --json`, read the
@@ -114,13 +117,30 @@ static run_t runs[MAX_RUNS];
 static int n_runs;
 static unsigned long bases[MAX_SETS];
 static int n_bases;
-static int oracle;
+static int oracle, reuse;
 
 static const char *const change_names[N_CHANGES] = {"cut 10 ms shorter", "cut 10 ms longer", "10 ms before impact",
                                                     "20 ms before impact", "at the other rate"};
 
+/* Start one diagnosis, `cmd`, whose JSON is kept as `out`: with --reuse a
+ * kept output is read back instead (a re-scoring, or a proof run in parts:
+ * the outputs are only as current as the crashsim that wrote them). */
+static FILE *run_kept(const char *cmd, const char *out)
+{
+    char sh[8192];
+    FILE *k = reuse ? fopen(out, "r") : NULL;
+    if (k) {
+        fclose(k);
+        snprintf(sh, sizeof sh, "cat '%s'", out);
+    } else {
+        snprintf(sh, sizeof sh, "%s >'%s.part' && mv '%s.part' '%s' && cat '%s'", cmd, out, out, out, out);
+    }
+    return popen(sh, "r");
+}
+
 static int launch(const char *crashsim, const char *dir, run_t *r)
 {
+    char out[1100];
     char path[1024], cmd[2400];
     syn_case_t *c = &r->c;
     if (r->change >= 0)
@@ -134,12 +154,14 @@ static int launch(const char *crashsim, const char *dir, run_t *r)
                      c->truth.mass_kg, c->truth.v0_ms * 3.6);
     if (c->truth.occupant) /* restraint_slack cases and occupant controls: both channels */
         snprintf(cmd + o, sizeof cmd - (size_t)o, " --occupant %s.occ.csv --occupant-kg %.3f", path, c->truth.occ_kg);
-    r->f = popen(cmd, "r");
+    snprintf(out, sizeof out, "%s.json", path);
+    r->f = run_kept(cmd, out);
     r->g = NULL;
     if (r->f && oracle && r->change < 0 && c->truth.effect != SYN_NONE && c->truth.effect != SYN_SLACK &&
         c->truth.law == SYN_LAW_PWL) {
         snprintf(cmd + o, sizeof cmd - (size_t)o, " --start %s.model", path);
-        r->g = popen(cmd, "r");
+        snprintf(out, sizeof out, "%s.oracle.json", path);
+        r->g = run_kept(cmd, out);
         if (!r->g) return -1;
     }
     return r->f ? 0 : -1;
@@ -336,6 +358,7 @@ int main(int argc, char **argv)
         const char *a = argv[ai], *v = ai + 1 < argc ? argv[ai + 1] : NULL;
         if (!strcmp(a, "--occupant")) { occupant_all = 1; continue; }
         if (!strcmp(a, "--oracle")) { oracle = 1; continue; }
+        if (!strcmp(a, "--reuse")) { reuse = 1; continue; }
         if (!v) break;
         if (!strcmp(a, "-j")) jobs = atoi(v);
         else if (!strcmp(a, "--only")) only = v;
@@ -351,7 +374,7 @@ int main(int argc, char **argv)
     }
     if (argc - ai < 2 || jobs < 1 || jobs > 8 || n_bases < 1) {
         fprintf(stderr, "usage: prove [-j N] [--config NAME] [--sets B,B,...] [--only EFFECT|controls] [--occupant] "
-                        "[--oracle] [--stability N] CRASHSIM WORKDIR [CASE ...]\n");
+                        "[--oracle] [--reuse] [--stability N] CRASHSIM WORKDIR [CASE ...]\n");
         return 2;
     }
     const char *crashsim = argv[ai], *dir = argv[ai + 1];
